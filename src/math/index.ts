@@ -1,0 +1,36 @@
+// raylab's math: ray–sphere and ray–triangle intersection, pure TypeScript
+// with no DOM, no three.js and no dependencies. The contract is in
+// ../shared/DESIGN.md; tests/math holds it to it.
+
+export type { Vec3 } from './vec3';
+export { vec3, dot, sub, cross, length } from './vec3';
+export type {
+  Ray,
+  Sphere,
+  Triangle,
+  Precision,
+  SphereMethod,
+  TriangleMethod,
+  SphereOptions,
+  TriangleOptions,
+  SphereTrace,
+  TriangleTrace,
+  SphereSteps,
+  TriangleSteps,
+} from './types';
+export {
+  traceSphere,
+  traceTriangle,
+  createSphereTrace,
+  createTriangleTrace,
+  SPHERE_METHODS,
+  TRIANGLE_METHODS,
+  SPHERE_CORES,
+  TRIANGLE_CORES,
+} from './trace';
+export { intersectSpheres, intersectTriangles } from './batch';
+export type { SphereBatchOptions, TriangleBatchOptions } from './batch';
+export { sphereTextbook, sphereStable, pickRoot } from './sphere';
+export { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
+export { sphereExact, triangleExact, ratToDouble, decompose, isqrt } from './exact';
+export { REASONS } from './validate';

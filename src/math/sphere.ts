@@ -1,0 +1,161 @@
+// Ray–sphere methods. Each takes the ray and sphere as scalars, returns the
+// nearest root in [tMin, tMax] or +Infinity for a miss, and fills `s` with its
+// intermediates only when given one, so the page shows the numbers the batch
+// kernel uses and the kernel allocates nothing. d need not be unit length.
+//
+// Callers pass tMax ≤ Number.MAX_VALUE (traceSphere and the kernels clamp +∞
+// to it), so an infinite root can never count as a hit.
+
+import type { SphereSteps } from './types';
+
+/**
+ * The nearest of t0 ≤ t1 in [tMin, tMax], else +Infinity. Every comparison
+ * with NaN is false, so a NaN root is never picked.
+ */
+export function pickRoot(t0: number, t1: number, tMin: number, tMax: number): number {
+  if (t0 >= tMin && t0 <= tMax) return t0;
+  if (t1 >= tMin && t1 <= tMax) return t1;
+  return Infinity;
+}
+
+/**
+ * Textbook: A = d·d, B = 2d·(e − c), C = (e − c)·(e − c) − R², B² − 4AC and
+ * t = (−B ∓ √(B² − 4AC))/(2A), exactly as taught. Returns the nearest root in
+ * [tMin, tMax] or +Infinity.
+ *
+ * Its known failures are the lesson: B² − 4AC subtracts two nearly equal
+ * numbers when the sphere is small and far away (|e − c| ≫ R), so the
+ * discriminant loses all its digits and a ray through the middle of the
+ * sphere can miss; −B + √disc cancels for the near root. Bound: the computed
+ * discriminant is within γ(16)·(B² + 4A(|e − c|² + R²)) of the exact one
+ * (u = 2⁻⁵³: about 3 roundings in e − c, 3 in each dot product, 1 each in B²,
+ * 4AC and the difference, with slack), so the verdict is right whenever
+ * |discriminant| exceeds that; tests/math/properties.test.ts holds it to that.
+ */
+export function sphereTextbook(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  r: number,
+  tMin: number,
+  tMax: number,
+  s?: SphereSteps,
+): number {
+  const fx = ox - cx;
+  const fy = oy - cy;
+  const fz = oz - cz;
+  const A = dx * dx + dy * dy + dz * dz;
+  const B = 2 * (dx * fx + dy * fy + dz * fz);
+  const C = fx * fx + fy * fy + fz * fz - r * r;
+  const disc = B * B - 4 * A * C;
+  if (s !== undefined) {
+    s.A = A;
+    s.B = B;
+    s.C = C;
+    s.discriminant = disc;
+    s.perpDistance = NaN;
+  }
+  // disc < 0 (or NaN): no real root, the ray's line misses the sphere.
+  if (!(disc >= 0)) {
+    if (s !== undefined) s.t0 = s.t1 = NaN;
+    return Infinity;
+  }
+  const sq = Math.sqrt(disc);
+  // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
+  const t0 = (-B - sq) / (2 * A);
+  const t1 = (-B + sq) / (2 * A);
+  if (s !== undefined) {
+    s.t0 = t0;
+    s.t1 = t1;
+  }
+  return pickRoot(t0, t1, tMin, tMax);
+}
+
+/**
+ * Stable: the discriminant from the perpendicular distance and the root pair
+ * without cancellation (Haines, Günther and Akenine-Möller, "Precision
+ * Improvements for Ray/Sphere Intersection", Ray Tracing Gems ch. 7, 2019;
+ * pbrt-v4 Sphere::BasicIntersect does the same). Returns the nearest root in
+ * [tMin, tMax] or +Infinity.
+ *
+ * With f = e − c and h = d·f (= B/2), the point of the line nearest the centre
+ * is c + l with l = f − (h/A)d, and B² − 4AC = 4A(R² − |l|²). |l| is computed
+ * from a vector that is already small when the ray passes near the centre, so
+ * no digits cancel for a tiny sphere far away; (R − |l|)(R + |l|) is used
+ * instead of R² − |l|² because the factored form keeps the relative error at a
+ * few u even when |l| ≈ R (a grazing ray).
+ *
+ * Bound (tests/math/properties.test.ts): on rays that are not within 1% of
+ * grazing and origins not within 1% of R of the surface, t is within 64 ulps
+ * of the correctly rounded root and the verdict matches `exact`. Near grazing
+ * t's condition number grows like 1/√(R − |l|): that is the precision
+ * issue's `robust` method's job.
+ */
+export function sphereStable(
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  r: number,
+  tMin: number,
+  tMax: number,
+  s?: SphereSteps,
+): number {
+  const fx = ox - cx;
+  const fy = oy - cy;
+  const fz = oz - cz;
+  const A = dx * dx + dy * dy + dz * dz;
+  const h = dx * fx + dy * fy + dz * fz;
+  const C = fx * fx + fy * fy + fz * fz - r * r;
+  const k = h / A;
+  const lx = fx - k * dx;
+  const ly = fy - k * dy;
+  const lz = fz - k * dz;
+  const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+  // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form.
+  const discQ = A * (r - l) * (r + l);
+  if (s !== undefined) {
+    s.A = A;
+    s.B = 2 * h;
+    s.C = C;
+    s.discriminant = 4 * discQ; // ×4 is exact
+    s.perpDistance = l;
+  }
+  // |l| > R (or NaN): the line passes outside the sphere.
+  if (!(discQ >= 0)) {
+    if (s !== undefined) s.t0 = s.t1 = NaN;
+    return Infinity;
+  }
+  // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
+  // never cancels; the roots are q/A and C/q (their product is C/A).
+  const sq = Math.sqrt(discQ);
+  const q = h >= 0 ? -(h + sq) : sq - h;
+  let t0: number;
+  let t1: number;
+  if (q === 0) {
+    // q = 0 only when h = 0 and the discriminant is 0: the origin is on the
+    // sphere and the ray is tangent there, a double root at t = −h/A = 0.
+    t0 = t1 = 0;
+  } else {
+    const ta = C / q;
+    const tb = q / A;
+    t0 = ta < tb ? ta : tb;
+    t1 = ta < tb ? tb : ta;
+  }
+  if (s !== undefined) {
+    s.t0 = t0;
+    s.t1 = t1;
+  }
+  return pickRoot(t0, t1, tMin, tMax);
+}

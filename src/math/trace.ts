@@ -1,0 +1,265 @@
+// traceSphere and traceTriangle: one ray against one primitive, every
+// intermediate kept for the page. The trace object doubles as the method's
+// steps object, so passing `out` lets a caller trace without allocating.
+
+import { sphereExact, triangleDegenerateExact, triangleExact } from './exact';
+import { sphereStable, sphereTextbook } from './sphere';
+import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
+import type {
+  Precision,
+  Ray,
+  Sphere,
+  SphereMethod,
+  SphereOptions,
+  SphereTrace,
+  Triangle,
+  TriangleMethod,
+  TriangleOptions,
+  TriangleTrace,
+} from './types';
+import { BAD_RANGE, DEGENERATE, OK, REASONS, resolveRange, sphereInputCode, triangleInputCode } from './validate';
+import type { Vec3 } from './vec3';
+
+export type SphereCore = typeof sphereStable;
+export type TriangleCore = typeof triangleCramer;
+
+/** The float64 implementation of each sphere method (robust arrives with the precision work). */
+export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = {
+  textbook: sphereTextbook,
+  stable: sphereStable,
+  exact: sphereExact,
+};
+
+/** The float64 implementation of each triangle method. */
+export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = {
+  cramer: triangleCramer,
+  'moller-trumbore': triangleMollerTrumbore,
+  watertight: triangleWatertight,
+  exact: triangleExact,
+};
+
+export const SPHERE_METHODS: readonly SphereMethod[] = ['textbook', 'stable', 'robust', 'exact'];
+export const TRIANGLE_METHODS: readonly TriangleMethod[] = [
+  'cramer',
+  'moller-trumbore',
+  'watertight',
+  'robust',
+  'exact',
+];
+
+const nanVec = (): Vec3 => ({ x: NaN, y: NaN, z: NaN });
+
+/** A blank sphere trace (every number NaN), for reuse as `out`. */
+export function createSphereTrace(): SphereTrace {
+  return {
+    method: 'stable',
+    precision: 'float64',
+    A: NaN,
+    B: NaN,
+    C: NaN,
+    discriminant: NaN,
+    t0: NaN,
+    t1: NaN,
+    perpDistance: NaN,
+    hit: false,
+    t: NaN,
+    root: -1,
+    originInside: false,
+    point: nanVec(),
+    normal: nanVec(),
+    invalid: undefined,
+  };
+}
+
+/** A blank triangle trace (every number NaN), for reuse as `out`. */
+export function createTriangleTrace(): TriangleTrace {
+  return {
+    method: 'watertight',
+    precision: 'float64',
+    hit: false,
+    t: NaN,
+    beta: NaN,
+    gamma: NaN,
+    alpha: NaN,
+    tPlane: NaN,
+    det: NaN,
+    frontFace: false,
+    culled: false,
+    a: NaN,
+    b: NaN,
+    c: NaN,
+    d: NaN,
+    e: NaN,
+    f: NaN,
+    g: NaN,
+    h: NaN,
+    i: NaN,
+    j: NaN,
+    k: NaN,
+    l: NaN,
+    M: NaN,
+    point: nanVec(),
+    normal: nanVec(),
+    invalid: undefined,
+  };
+}
+
+const range = [0, 0];
+
+function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precision, invalid: string | undefined) {
+  out.method = method;
+  out.precision = precision;
+  out.A = out.B = out.C = out.discriminant = out.t0 = out.t1 = out.perpDistance = out.t = NaN;
+  out.hit = false;
+  out.root = -1;
+  out.originInside = false;
+  out.point.x = out.point.y = out.point.z = NaN;
+  out.normal.x = out.normal.y = out.normal.z = NaN;
+  out.invalid = invalid;
+  return out;
+}
+
+function unavailable(method: string, precision: string, known: readonly string[]): string | undefined {
+  if (!known.includes(method)) return `unknown method '${String(method)}'`;
+  if (precision !== 'float64' && precision !== 'float32') return `unknown precision '${String(precision)}'`;
+  if (precision === 'float32') return 'precision float32 is not implemented yet (it arrives with the precision work)';
+  return undefined;
+}
+
+/**
+ * Traces one ray against one sphere with the chosen method (default stable,
+ * float64). A miss has hit false and t NaN; bad input has `invalid` set and
+ * never hits. d need not be unit length.
+ */
+export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {}, out?: SphereTrace): SphereTrace {
+  const method = options.method ?? 'stable';
+  const precision = options.precision ?? 'float64';
+  const trace = out ?? createSphereTrace();
+  const core = SPHERE_CORES[method];
+  const why =
+    unavailable(method, precision, SPHERE_METHODS) ??
+    (core === undefined ? `method '${method}' is not implemented yet (it arrives with the precision work)` : undefined);
+  resetSphere(trace, method, precision, why);
+  if (why !== undefined || core === undefined) return trace;
+  if (!resolveRange(options.tMin, options.tMax, range)) {
+    trace.invalid = REASONS[BAD_RANGE];
+    return trace;
+  }
+  const e = ray.origin,
+    d = ray.direction,
+    c = sphere.center,
+    R = sphere.radius;
+  const code = sphereInputCode(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, method === 'exact');
+  if (code !== OK) {
+    trace.invalid = REASONS[code];
+    return trace;
+  }
+  const t = core(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, range[0], range[1], trace);
+  trace.originInside = trace.C < 0;
+  if (t === Infinity) return trace;
+  trace.hit = true;
+  trace.t = t;
+  trace.root = t === trace.t0 ? 0 : 1;
+  const p = trace.point;
+  p.x = e.x + t * d.x;
+  p.y = e.y + t * d.y;
+  p.z = e.z + t * d.z;
+  // Unit outward normal n = (p − c)/R.
+  trace.normal.x = (p.x - c.x) / R;
+  trace.normal.y = (p.y - c.y) / R;
+  trace.normal.z = (p.z - c.z) / R;
+  return trace;
+}
+
+function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Precision, invalid: string | undefined) {
+  out.method = method;
+  out.precision = precision;
+  out.t = out.beta = out.gamma = out.alpha = out.tPlane = out.det = NaN;
+  out.a = out.b = out.c = out.d = out.e = out.f = out.g = out.h = out.i = out.j = out.k = out.l = out.M = NaN;
+  out.hit = out.frontFace = out.culled = false;
+  out.point.x = out.point.y = out.point.z = NaN;
+  out.normal.x = out.normal.y = out.normal.z = NaN;
+  out.invalid = invalid;
+  return out;
+}
+
+/**
+ * Traces one ray against one closed triangle (default watertight, float64).
+ * Edge and vertex hits count. On a miss β, γ, α and tPlane keep the values the
+ * method computed; bad input has `invalid` set and never hits.
+ */
+export function traceTriangle(
+  ray: Ray,
+  triangle: Triangle,
+  options: TriangleOptions = {},
+  out?: TriangleTrace,
+): TriangleTrace {
+  const method = options.method ?? 'watertight';
+  const precision = options.precision ?? 'float64';
+  const trace = out ?? createTriangleTrace();
+  const core = TRIANGLE_CORES[method];
+  const why =
+    unavailable(method, precision, TRIANGLE_METHODS) ??
+    (core === undefined ? `method '${method}' is not implemented yet (it arrives with the precision work)` : undefined);
+  resetTriangle(trace, method, precision, why);
+  if (why !== undefined || core === undefined) return trace;
+  if (!resolveRange(options.tMin, options.tMax, range)) {
+    trace.invalid = REASONS[BAD_RANGE];
+    return trace;
+  }
+  const e = ray.origin,
+    d = ray.direction,
+    a = triangle.a,
+    b = triangle.b,
+    c = triangle.c;
+  const exact = method === 'exact';
+  let code = triangleInputCode(e.x, e.y, e.z, d.x, d.y, d.z, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, !exact);
+  if (code === OK && exact && triangleDegenerateExact(a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z)) code = DEGENERATE;
+  if (code !== OK) {
+    trace.invalid = REASONS[code];
+    return trace;
+  }
+  // Geometric unit normal of the front face, (b − a) × (c − a) normalised.
+  const e1x = b.x - a.x,
+    e1y = b.y - a.y,
+    e1z = b.z - a.z;
+  const e2x = c.x - a.x,
+    e2y = c.y - a.y,
+    e2z = c.z - a.z;
+  const nx = e1y * e2z - e1z * e2y,
+    ny = e1z * e2x - e1x * e2z,
+    nz = e1x * e2y - e1y * e2x;
+  const nl = Math.hypot(nx, ny, nz);
+  trace.normal.x = nx / nl;
+  trace.normal.y = ny / nl;
+  trace.normal.z = nz / nl;
+  const cull = options.cullBackfaces === true;
+  const t = core(
+    e.x,
+    e.y,
+    e.z,
+    d.x,
+    d.y,
+    d.z,
+    a.x,
+    a.y,
+    a.z,
+    b.x,
+    b.y,
+    b.z,
+    c.x,
+    c.y,
+    c.z,
+    range[0],
+    range[1],
+    cull,
+    trace,
+  );
+  if (t === Infinity) return trace;
+  trace.hit = true;
+  trace.t = t;
+  trace.point.x = e.x + t * d.x;
+  trace.point.y = e.y + t * d.y;
+  trace.point.z = e.z + t * d.z;
+  return trace;
+}

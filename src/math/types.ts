@@ -1,0 +1,160 @@
+// The shapes of the math API's contract (../shared/DESIGN.md). Tests, the
+// benchmark and the page depend on these names; add fields, never rename.
+
+import type { Vec3 } from './vec3';
+
+/** p(t) = e + t·d; d need not be unit length and t is measured in units of d. */
+export interface Ray {
+  origin: Vec3;
+  direction: Vec3;
+}
+
+export interface Sphere {
+  center: Vec3;
+  radius: number;
+}
+
+/** Front faces wind counter-clockwise seen from the ray's origin, as in three.js. */
+export interface Triangle {
+  a: Vec3;
+  b: Vec3;
+  c: Vec3;
+}
+
+/** float32: inputs and every operation rounded by Math.fround (with the precision work). */
+export type Precision = 'float64' | 'float32';
+export type SphereMethod = 'textbook' | 'stable' | 'robust' | 'exact';
+export type TriangleMethod = 'cramer' | 'moller-trumbore' | 'watertight' | 'robust' | 'exact';
+
+export interface TraceOptions {
+  precision?: Precision;
+  /** Hits count for t in [tMin, tMax]; defaults 0 and +∞. */
+  tMin?: number;
+  tMax?: number;
+}
+
+export interface SphereOptions extends TraceOptions {
+  method?: SphereMethod;
+}
+
+export interface TriangleOptions extends TraceOptions {
+  method?: TriangleMethod;
+  /** Reject a triangle when d·((b − a) × (c − a)) > 0 (its back faces the ray). */
+  cullBackfaces?: boolean;
+}
+
+/** Everything one ray–sphere test computed, as the method evaluated it. */
+export interface SphereTrace {
+  method: SphereMethod;
+  precision: Precision;
+  /** A = d·d. */
+  A: number;
+  /** B = 2 d·(e − c). */
+  B: number;
+  /** C = (e − c)·(e − c) − R². */
+  C: number;
+  /** B² − 4AC, in the form the method evaluated it. */
+  discriminant: number;
+  /** The smaller root; NaN when there is no real root. */
+  t0: number;
+  /** The larger root (t0 ≤ t1); NaN when there is no real root. */
+  t1: number;
+  /** The perpendicular distance |l| from the centre to the ray's line (stable and exact); NaN otherwise. */
+  perpDistance: number;
+  /** True iff a root lies in [tMin, tMax]. */
+  hit: boolean;
+  /** The nearest root in [tMin, tMax], else NaN. */
+  t: number;
+  /** Which root is t: 0 for t0, 1 for t1, -1 for none. */
+  root: -1 | 0 | 1;
+  /** C < 0 as evaluated: the origin is inside the sphere. */
+  originInside: boolean;
+  /** e + t·d (NaN coordinates on a miss). */
+  point: Vec3;
+  /** (p − c)/R, unit and outward (NaN coordinates on a miss). */
+  normal: Vec3;
+  /** Why the input could not be traced; undefined for valid input. */
+  invalid: string | undefined;
+}
+
+/** Everything one ray–triangle test computed, as the method evaluated it. */
+export interface TriangleTrace {
+  method: TriangleMethod;
+  precision: Precision;
+  hit: boolean;
+  /** tPlane when the ray hits inside [tMin, tMax], else NaN. */
+  t: number;
+  /** Barycentric weight of b (kept on a miss). */
+  beta: number;
+  /** Barycentric weight of c (kept on a miss). */
+  gamma: number;
+  /** 1 − β − γ, the weight of a (kept on a miss). */
+  alpha: number;
+  /** Where the ray meets the triangle's plane; NaN when parallel. */
+  tPlane: number;
+  /**
+   * The method's determinant: Shirley's M = d·n for cramer, e1·(d × e2) = −d·n
+   * for Möller–Trumbore and exact, U + V + W for watertight. Zero means parallel
+   * or degenerate.
+   */
+  det: number;
+  /** The ray sees the front face (d·n < 0, by the sign of det as the method evaluated it). */
+  frontFace: boolean;
+  /** The hit was rejected only because cullBackfaces rejected the back face. */
+  culled: boolean;
+  /** Shirley's entries (method cramer; NaN for the others). */
+  a: number;
+  b: number;
+  c: number;
+  d: number;
+  e: number;
+  f: number;
+  g: number;
+  h: number;
+  i: number;
+  j: number;
+  k: number;
+  l: number;
+  M: number;
+  /** e + t·d (NaN coordinates on a miss). */
+  point: Vec3;
+  /** Unit geometric normal (b − a) × (c − a)/|…|: towards the viewer of the front face. */
+  normal: Vec3;
+  /** Why the input could not be traced; undefined for valid input. */
+  invalid: string | undefined;
+}
+
+/** Intermediates a sphere method writes when given them (the page's numbers). */
+export interface SphereSteps {
+  A: number;
+  B: number;
+  C: number;
+  discriminant: number;
+  t0: number;
+  t1: number;
+  perpDistance: number;
+}
+
+/** Intermediates a triangle method writes when given them. */
+export interface TriangleSteps {
+  beta: number;
+  gamma: number;
+  alpha: number;
+  tPlane: number;
+  det: number;
+  frontFace: boolean;
+  culled: boolean;
+  a: number;
+  b: number;
+  c: number;
+  d: number;
+  e: number;
+  f: number;
+  g: number;
+  h: number;
+  i: number;
+  j: number;
+  k: number;
+  l: number;
+  M: number;
+}

@@ -1,0 +1,64 @@
+// Vec3 and the few operations the intersectors and the page need.
+// Free functions with the result first where one is written (gl-matrix style),
+// so a caller can reuse its objects; a THREE.Vector3 fits the interface.
+
+export interface Vec3 {
+  x: number;
+  y: number;
+  z: number;
+}
+
+/** A new vector (for set-up code; hot paths write into a given `out`). */
+export function vec3(x = 0, y = 0, z = 0): Vec3 {
+  return { x, y, z };
+}
+
+/** out = v; returns out. */
+export function copy(out: Vec3, v: Vec3): Vec3 {
+  out.x = v.x;
+  out.y = v.y;
+  out.z = v.z;
+  return out;
+}
+
+/** out = (x, y, z); returns out. */
+export function set(out: Vec3, x: number, y: number, z: number): Vec3 {
+  out.x = x;
+  out.y = y;
+  out.z = z;
+  return out;
+}
+
+/** u · v, evaluated left to right: ux·vx + uy·vy + uz·vz. */
+export function dot(u: Vec3, v: Vec3): number {
+  return u.x * v.x + u.y * v.y + u.z * v.z;
+}
+
+/** out = u − v; returns out. */
+export function sub(out: Vec3, u: Vec3, v: Vec3): Vec3 {
+  out.x = u.x - v.x;
+  out.y = u.y - v.y;
+  out.z = u.z - v.z;
+  return out;
+}
+
+/** out = u × v; returns out (out may alias neither input). */
+export function cross(out: Vec3, u: Vec3, v: Vec3): Vec3 {
+  const x = u.y * v.z - u.z * v.y;
+  const y = u.z * v.x - u.x * v.z;
+  const z = u.x * v.y - u.y * v.x;
+  out.x = x;
+  out.y = y;
+  out.z = z;
+  return out;
+}
+
+/** √(v · v). */
+export function length(v: Vec3): number {
+  return Math.hypot(v.x, v.y, v.z);
+}
+
+/** True when every coordinate is a finite number. */
+export function isFiniteVec3(v: Vec3): boolean {
+  return Number.isFinite(v.x) && Number.isFinite(v.y) && Number.isFinite(v.z);
+}
