@@ -148,7 +148,9 @@ export function sphereStable(
     // sphere and the ray is tangent there, a double root at t = −h/A = 0.
     t0 = t1 = 0;
   } else {
-    const ta = C / q;
+    // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0 in IEEE
+    // arithmetic, so a root at the origin reads 0 as in the other methods.
+    const ta = C / q + 0;
     const tb = q / A;
     t0 = ta < tb ? ta : tb;
     t1 = ta < tb ? tb : ta;

@@ -18,10 +18,12 @@ function fillCommon(
   frontFace: boolean,
   culled: boolean,
 ): void {
-  s.beta = beta;
-  s.gamma = gamma;
-  s.alpha = alpha;
-  s.tPlane = tPlane;
+  // x + 0 turns −0 into +0 (IEEE 754) and leaves every other value alone, so
+  // an edge hit reads β = 0, not −0.
+  s.beta = beta + 0;
+  s.gamma = gamma + 0;
+  s.alpha = alpha + 0;
+  s.tPlane = tPlane + 0;
   s.det = det;
   s.frontFace = frontFace;
   s.culled = culled;
@@ -109,7 +111,7 @@ export function triangleCramer(
     s.M = M;
   }
   // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
-  if (!culled && beta >= 0 && gamma >= 0 && beta + gamma <= 1 && t >= tMin && t <= tMax) return t;
+  if (!culled && beta >= 0 && gamma >= 0 && beta + gamma <= 1 && t >= tMin && t <= tMax) return t + 0; // +0, never −0
   return Infinity;
 }
 
@@ -170,7 +172,7 @@ export function triangleMollerTrumbore(
     fillCommon(s, beta, gamma, 1 - beta - gamma, t, det, det > 0, culled);
     clearCramer(s);
   }
-  if (!culled && beta >= 0 && gamma >= 0 && beta + gamma <= 1 && t >= tMin && t <= tMax) return t;
+  if (!culled && beta >= 0 && gamma >= 0 && beta + gamma <= 1 && t >= tMin && t <= tMax) return t + 0; // +0, never −0
   return Infinity;
 }
 
@@ -265,6 +267,6 @@ export function triangleWatertight(
     fillCommon(s, beta, gamma, U * inv, t, det, det > 0, culled);
     clearCramer(s);
   }
-  if (!outside && !culled && t >= tMin && t <= tMax) return t;
+  if (!outside && !culled && t >= tMin && t <= tMax) return t + 0; // +0, never −0
   return Infinity;
 }
