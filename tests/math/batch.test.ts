@@ -1,0 +1,96 @@
+// The batch kernels give bit for bit the t that traceSphere/traceTriangle
+// give (same functions, same input checks), count hits, and honour options.
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { intersectSpheres, intersectTriangles, traceSphere, traceTriangle } from '../../src/math';
+
+const coord = fc.double({ min: -8, max: 8, noNaN: true });
+const N = 400;
+
+describe.each(['textbook', 'stable'] as const)('intersectSpheres (%s)', (method) => {
+  test('matches traceSphere exactly, ray by ray', () => {
+    fc.assert(
+      fc.property(
+        fc.array(coord, { minLength: 10 * N, maxLength: 10 * N }),
+        fc.double({ min: -2, max: 2, noNaN: true }),
+        (xs, tMin) => {
+          const rays = new Float64Array(6 * N);
+          const spheres = new Float64Array(4 * N);
+          for (let i = 0; i < N; i++) {
+            rays.set(xs.slice(10 * i, 10 * i + 6), 6 * i);
+            spheres.set(xs.slice(10 * i + 6, 10 * i + 9), 4 * i);
+            spheres[4 * i + 3] = Math.abs(xs[10 * i + 9]) + 0.5;
+          }
+          const out = new Float64Array(N);
+          const hits = intersectSpheres(rays, spheres, out, { method, tMin });
+          let count = 0;
+          for (let i = 0; i < N; i++) {
+            const r = rays.subarray(6 * i, 6 * i + 6),
+              s = spheres.subarray(4 * i, 4 * i + 4);
+            const tr = traceSphere(
+              { origin: { x: r[0], y: r[1], z: r[2] }, direction: { x: r[3], y: r[4], z: r[5] } },
+              { center: { x: s[0], y: s[1], z: s[2] }, radius: s[3] },
+              { method, tMin },
+            );
+            if (tr.hit) count++;
+            expect(out[i], `ray ${i}: ${[...r]} sphere ${[...s]}`).toBe(tr.hit ? tr.t : Infinity);
+          }
+          expect(hits).toBe(count);
+          expect(count).toBeGreaterThan(0);
+        },
+      ),
+      { seed: 1, numRuns: 5 },
+    );
+  });
+});
+
+describe.each(['cramer', 'moller-trumbore', 'watertight'] as const)('intersectTriangles (%s)', (method) => {
+  test.each([false, true])('matches traceTriangle exactly (cull %s)', (cullBackfaces) => {
+    fc.assert(
+      fc.property(fc.array(coord, { minLength: 15 * N, maxLength: 15 * N }), (xs) => {
+        const rays = new Float64Array(6 * N);
+        const tris = new Float64Array(9 * N);
+        for (let i = 0; i < N; i++) {
+          rays.set(xs.slice(15 * i, 15 * i + 6), 6 * i);
+          tris.set(xs.slice(15 * i + 6, 15 * i + 15), 9 * i);
+        }
+        const out = new Float64Array(N);
+        const hits = intersectTriangles(rays, tris, out, { method, cullBackfaces });
+        let count = 0;
+        for (let i = 0; i < N; i++) {
+          const r = rays.subarray(6 * i, 6 * i + 6),
+            t = tris.subarray(9 * i, 9 * i + 9);
+          const p = (a: Float64Array, j: number) => ({ x: a[j], y: a[j + 1], z: a[j + 2] });
+          const tr = traceTriangle(
+            { origin: p(r, 0), direction: p(r, 3) },
+            { a: p(t, 0), b: p(t, 3), c: p(t, 6) },
+            { method, cullBackfaces },
+          );
+          if (tr.hit) count++;
+          expect(out[i], `ray ${i}: ${[...r]} triangle ${[...t]}`).toBe(tr.hit ? tr.t : Infinity);
+        }
+        expect(hits).toBe(count);
+        expect(count).toBeGreaterThan(0);
+      }),
+      { seed: 2, numRuns: 5 },
+    );
+  });
+});
+
+test('the count is the smallest the arrays hold, and out beyond it is untouched', () => {
+  const rays = new Float64Array([0, 0, 5, 0, 0, -1, 0, 0, 5, 0, 0, -1]);
+  const spheres = new Float64Array([0, 0, 0, 1]); // one sphere for two rays
+  const out = new Float64Array([7, 7, 7]);
+  expect(intersectSpheres(rays, spheres, out)).toBe(1);
+  expect([...out]).toEqual([4, 7, 7]);
+});
+
+test('tMin / tMax are honoured by the kernels', () => {
+  const rays = new Float64Array([0, 0, 5, 0, 0, -1]);
+  const spheres = new Float64Array([0, 0, 0, 1]);
+  const out = new Float64Array(1);
+  intersectSpheres(rays, spheres, out, { tMin: 5 });
+  expect(out[0]).toBe(6);
+  expect(intersectSpheres(rays, spheres, out, { tMax: 3 })).toBe(0);
+  expect(out[0]).toBe(Infinity);
+});
