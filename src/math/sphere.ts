@@ -31,6 +31,9 @@ export function pickRoot(t0: number, t1: number, tMin: number, tMax: number): nu
  * (u = 2⁻⁵³: about 3 roundings in e − c, 3 in each dot product, 1 each in B²,
  * 4AC and the difference, with slack), so the verdict is right whenever
  * |discriminant| exceeds that; tests/math/properties.test.ts holds it to that.
+ * On the ordinary scene (see sphereStable) t is within 4096 ulps of the
+ * correctly rounded root (265 measured over 20,000 cases): the near root's
+ * −B + √disc cancels.
  */
 export function sphereTextbook(
   ox: number,
@@ -91,11 +94,12 @@ export function sphereTextbook(
  * instead of R² − |l|² because the factored form keeps the relative error at a
  * few u even when |l| ≈ R (a grazing ray).
  *
- * Bound (tests/math/properties.test.ts): on rays that are not within 1% of
- * grazing and origins not within 1% of R of the surface, t is within 64 ulps
- * of the correctly rounded root and the verdict matches `exact`. Near grazing
- * t's condition number grows like 1/√(R − |l|): that is the precision
- * issue's `robust` method's job.
+ * Bound (tests/math/properties.test.ts, the "ordinary scene": coordinates
+ * within ±20, R in [0.5, 5], |l| and |e − c| at least 1% away from R): the
+ * verdict matches `exact` and t is within 16 ulps of the correctly rounded
+ * root (4 measured over 20,000 cases). Near grazing t's condition number grows
+ * like 1/√(R − |l|), and far from the sphere C = |f|² − R² still cancels: the
+ * precision issue's `robust` method certifies those.
  */
 export function sphereStable(
   ox: number,

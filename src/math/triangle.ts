@@ -43,10 +43,12 @@ function clearCramer(s: TriangleSteps): void {
  * literal transcription divides by zero and, since every comparison with NaN
  * is false, would report a hit.
  *
- * Bound (tests/math/properties.test.ts): for rays meeting the plane at more
- * than 1° and triangles with no angle under 1°, β and γ within 2⁻⁴⁰ absolute
- * and t within 2⁻³⁶ relative of exact; the verdict matches exact when the hit
- * is further than that from every edge.
+ * Bound (tests/math/properties.test.ts, the "ordinary scene": coordinates
+ * within ±20, rays meeting the plane at 10° or more, no triangle angle under
+ * 10°): β and γ within 256·2⁻⁵³ absolute of exact (48 measured over 20,000
+ * cases), tPlane within 64 ulps (11 measured), and so the verdict matches
+ * exact whenever min(α, β, γ) is further than 256·2⁻⁵³ from 0. Near-parallel
+ * rays and slivers are the precision issue's hard cases.
  */
 export function triangleCramer(
   ox: number,
@@ -121,7 +123,7 @@ export function triangleCramer(
  * det = e1·(d × e2) = −d·n, without the paper's epsilon (det = 0 exactly is the
  * miss). Returns t inside [tMin, tMax] or +Infinity.
  *
- * Bound: as for cramer (tests/math/properties.test.ts).
+ * Bound: as for cramer (β, γ 48.5·2⁻⁵³ and tPlane 10 ulps measured).
  */
 export function triangleMollerTrumbore(
   ox: number,
@@ -188,8 +190,8 @@ export function triangleMollerTrumbore(
  * triangle). The kx/ky swap when d_kz < 0 keeps the winding, so det = U + V + W
  * > 0 is a front face in every octant. α = U/det, β = V/det, γ = W/det.
  *
- * Bound: β, γ and t as for cramer (tests/math/properties.test.ts); the verdict
- * is consistent across shared edges in any case.
+ * Bound: as for cramer (β, γ 24·2⁻⁵³ and tPlane 5 ulps measured); and the
+ * verdict is consistent across shared edges in any case.
  */
 export function triangleWatertight(
   ox: number,
