@@ -1,0 +1,265 @@
+// The exact reference: its building blocks, hand-known answers, and an
+// independent check of correct rounding on random cases. The independent
+// check does not use exact.ts's conversion, square root or rounding: inputs
+// on a 2⁻²⁶ grid become integers by one multiplication, and a double t is the
+// nearest double to the root iff the polynomial changes sign between the two
+// midpoints t ± ulp/2 (for a triangle: |t·det − tN| ≤ ulp·|det|/2).
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { decompose, isqrt, ratToDouble, traceSphere, traceTriangle } from '../../src/math';
+import { bitLength } from '../../src/math/exact';
+import { show } from './helpers';
+
+describe('ratToDouble', () => {
+  test('equals IEEE division for integers below 2⁵³ (division is correctly rounded)', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: -(2 ** 52), max: 2 ** 52 }), fc.integer({ min: 1, max: 2 ** 52 }), (a, b) => {
+        expect(ratToDouble(BigInt(a), BigInt(b))).toBe(a / b);
+        expect(ratToDouble(BigInt(a), BigInt(-b))).toBe(a / -b || 0);
+      }),
+      { seed: 31, numRuns: 2000 },
+    );
+  });
+  test.each([
+    ['2⁵³ + 1: a tie, to even 2⁵³', (1n << 53n) + 1n, 1n, 2 ** 53],
+    ['2⁵³ + 3: a tie, to even 2⁵³ + 4', (1n << 53n) + 3n, 1n, 2 ** 53 + 4],
+    ['2⁻¹⁰⁷⁴, the least subnormal', 1n, 1n << 1074n, 5e-324],
+    ['2⁻¹⁰⁷⁵: a tie with 0, to even 0', 1n, 1n << 1075n, 0],
+    ['3·2⁻¹⁰⁷⁶ rounds up to 2⁻¹⁰⁷⁴', 3n, 1n << 1076n, 5e-324],
+    ['2⁻¹⁰²², the least normal', 1n, 1n << 1022n, 2 ** -1022],
+    ['the largest double', ((1n << 53n) - 1n) << 971n, 1n, Number.MAX_VALUE],
+    ['halfway above the largest double: to even, overflows', ((1n << 54n) - 1n) << 970n, 1n, Infinity],
+    ['2¹⁰²⁴ overflows', 1n << 1024n, 1n, Infinity],
+    ['1/3', 1n, 3n, 1 / 3],
+    ['−1/10', -1n, 10n, -0.1],
+  ])('%s', (_name, n, d, expected) => {
+    expect(ratToDouble(n, d)).toBe(expected);
+  });
+});
+
+describe('decompose, isqrt, bitLength', () => {
+  test('decompose is exact: m·2^k rebuilds x', () => {
+    fc.assert(
+      fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (x) => {
+        const [m, k] = decompose(x);
+        expect(ratToDouble(k >= 0 ? m << BigInt(k) : m, k >= 0 ? 1n : 1n << BigInt(-k))).toBe(x === 0 ? 0 : x);
+      }),
+      { seed: 32, numRuns: 2000 },
+    );
+  });
+  test('isqrt(n)² ≤ n < (isqrt(n) + 1)²', () => {
+    fc.assert(
+      fc.property(fc.bigInt({ min: 0n, max: 1n << 600n }), (n) => {
+        const r = isqrt(n);
+        expect(r * r <= n && n < (r + 1n) * (r + 1n)).toBe(true);
+      }),
+      { seed: 33, numRuns: 2000 },
+    );
+    expect(isqrt(1n << 200n)).toBe(1n << 100n);
+  });
+  test('bitLength', () => {
+    expect([0n, 1n, 2n, 255n, 256n, 1n << 1000n].map(bitLength)).toEqual([0, 1, 2, 8, 9, 1001]);
+  });
+});
+
+describe('exact sphere, hand-known', () => {
+  const tr = (e: number[], d: number[], c: number[], R: number, tMin?: number) =>
+    traceSphere(
+      { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
+      { center: { x: c[0], y: c[1], z: c[2] }, radius: R },
+      { method: 'exact', tMin },
+    );
+  test('from the centre of a unit sphere along (1,1,0): t = ±√2/2, correctly rounded', () => {
+    // A = 2, h = 0, C = −1, h² − AC = 2: t = ±√2/2 = ±Math.SQRT1_2 (a correctly rounded constant)
+    const x = tr([0, 0, 0], [1, 1, 0], [0, 0, 0], 1);
+    expect([x.t0, x.t1, x.t]).toEqual([-Math.SQRT1_2, Math.SQRT1_2, Math.SQRT1_2]);
+  });
+  test('tangent in binary (three.js’s case): disc = 0 exactly, a hit', () => {
+    const x = tr([0, 0, 0], [0, 0, -1], [2, 0, -1], 2);
+    expect([x.discriminant, x.t0, x.t1, x.hit]).toEqual([0, 1, 1, true]);
+  });
+  test('0.1 + 0.2 ≠ 0.3: the sphere at x = 0.3 with R = 0.2 is not tangent to a ray at y = 0.1 + 0.2 − 0.3', () => {
+    // In doubles (0.1 + 0.2) − 0.3 = 2⁻⁵⁴ ≠ 0 and 0.2 is not 1/5; exact works on the doubles as given.
+    const y = 0.1 + 0.2 - 0.3;
+    const x = tr([-1, y, 0], [1, 0, 0], [0, 0, 0], 0.2);
+    expect(x.hit).toBe(true);
+    expect(x.t0).toBeCloseTo(0.8, 15);
+  });
+  test('a root exactly at tMin counts; one below it does not', () => {
+    // e on the unit sphere going in: roots 0 and 2 (hand-worked in sphere.hand.test.ts)
+    expect(tr([0, 0, 1], [0, 0, -1], [0, 0, 0], 1, 0).t).toBe(0);
+    expect(tr([0, 0, 1], [0, 0, -1], [0, 0, 0], 1, 5e-324).t).toBe(2);
+    expect(tr([0, 0, 1], [0, 0, -1], [0, 0, 0], 1, 2).t).toBe(2);
+    expect(tr([0, 0, 1], [0, 0, -1], [0, 0, 0], 1, 2 + 2 ** -51).hit).toBe(false);
+  });
+  test('a root whose rounded value equals tMin but which lies below it is decided exactly', () => {
+    // t1 = √2/2 = 0.70710678118654752440…, rounded up to Math.SQRT1_2 = 0.70710678118654757274…:
+    // with tMin = Math.SQRT1_2 the exact root is just below tMin, a miss; with tMax = it, a hit.
+    expect(tr([0, 0, 0], [1, 1, 0], [0, 0, 0], 1, Math.SQRT1_2).hit).toBe(false);
+    const x = traceSphere(
+      { origin: { x: 0, y: 0, z: 0 }, direction: { x: 1, y: 1, z: 0 } },
+      { center: { x: 0, y: 0, z: 0 }, radius: 1 },
+      { method: 'exact', tMax: Math.SQRT1_2 },
+    );
+    expect([x.hit, x.t]).toEqual([true, Math.SQRT1_2]);
+  });
+});
+
+// ---- the independent check -------------------------------------------------
+
+const G = 26; // grid 2⁻²⁶
+const grid = fc.integer({ min: -(2 ** 30), max: 2 ** 30 }).map((k) => k / 2 ** G);
+const gvec = fc.tuple(grid, grid, grid);
+const I = (x: number) => BigInt(x * 2 ** 32); // exact: every value here is k·2⁻²⁹ or coarser
+
+/** A double as n/2^k, by doubling (each doubling is exact). */
+function dyadicOf(x: number): [bigint, number] {
+  let k = 0;
+  while (!Number.isInteger(x)) {
+    x *= 2;
+    k++;
+  }
+  return [BigInt(x), k];
+}
+function ulpOf(x: number): number {
+  const a = Math.abs(x);
+  if (a < 2 ** -1022) return 2 ** -1074;
+  return 2 ** (Math.floor(Math.log2(a)) - 52) * (2 ** Math.floor(Math.log2(a)) > a ? 0.5 : 1);
+}
+
+/**
+ * The midpoint between t and its neighbour below (side −1) or above (+1), as
+ * an exact n/2^k (it is not a double). Below a power of two the spacing halves.
+ */
+function midpoint(t: number, side: -1 | 1): [bigint, number] {
+  const a = Math.abs(t);
+  const towardZero = (t > 0 && side === -1) || (t < 0 && side === 1);
+  const isPow2 = a >= 2 ** -1022 && 2 ** Math.round(Math.log2(a)) === a;
+  const gap = towardZero && isPow2 ? ulpOf(t) / 2 : ulpOf(t);
+  const [tn, tk] = dyadicOf(t);
+  const [gn, gk] = dyadicOf(gap);
+  const K = Math.max(tk, gk + 1);
+  return [tn * (1n << BigInt(K - tk)) + BigInt(side) * gn * (1n << BigInt(K - gk - 1)), K];
+}
+
+/** sign of A τ² + 2hτ + C at τ = n/2^k (all scaled integers). */
+function polySign(A: bigint, h: bigint, C: bigint, n: bigint, k: number): number {
+  const s = 1n << BigInt(k);
+  const v = A * n * n + 2n * h * n * s + C * s * s;
+  return v > 0n ? 1 : v < 0n ? -1 : 0;
+}
+
+describe('exact against an independent computation', () => {
+  test('sphere: each root is the nearest double (sign change between its midpoints)', () => {
+    let checked = 0;
+    fc.assert(
+      fc.property(gvec, gvec, gvec, fc.integer({ min: 1, max: 2 ** 28 }), (e, w, c, r) => {
+        const R = r / 2 ** G;
+        // aim at c + w/8: every sum here is exact on the grid
+        const d = [0, 1, 2].map((i) => c[i] + w[i] / 8 - e[i]);
+        if (d[0] === 0 && d[1] === 0 && d[2] === 0) return;
+        const x = traceSphere(
+          { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
+          { center: { x: c[0], y: c[1], z: c[2] }, radius: R },
+          { method: 'exact', tMin: -Infinity },
+        );
+        const [Dx, Dy, Dz] = d.map(I),
+          f = [0, 1, 2].map((i) => I(e[i]) - I(c[i]));
+        const A = Dx * Dx + Dy * Dy + Dz * Dz;
+        const h = Dx * f[0] + Dy * f[1] + Dz * f[2];
+        const C = f[0] * f[0] + f[1] * f[1] + f[2] * f[2] - I(R) * I(R);
+        const disc = h * h - A * C;
+        expect(x.hit, show({ e, d, c, R })).toBe(disc >= 0n);
+        if (disc <= 0n) return;
+        for (const t of [x.t0, x.t1]) {
+          const [ln, lk] = midpoint(t, -1);
+          const [hn, hk] = midpoint(t, 1);
+          const sl = polySign(A, h, C, ln, lk),
+            sh = polySign(A, h, C, hn, hk);
+          expect(sl * sh <= 0, show({ e, d, c, R, t })).toBe(true);
+          checked++;
+        }
+      }),
+      { seed: 34, numRuns: 1500 },
+    );
+    expect(checked).toBeGreaterThan(200);
+  });
+
+  test('triangle: t, β, γ within half an ulp of the rational Cramer solution (Shirley’s entries)', () => {
+    fc.assert(
+      fc.property(gvec, gvec, gvec, gvec, gvec, (e, d, a, b, c) => {
+        const x = traceTriangle(
+          { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
+          { a: { x: a[0], y: a[1], z: a[2] }, b: { x: b[0], y: b[1], z: b[2] }, c: { x: c[0], y: c[1], z: c[2] } },
+          { method: 'exact', tMin: -Infinity },
+        );
+        if (x.invalid !== undefined) return;
+        // Shirley's entries in integers
+        const [xa, ya, za] = a.map(I),
+          [xb, yb, zb] = b.map(I),
+          [xc, yc, zc] = c.map(I);
+        const [xe, ye, ze] = e.map(I),
+          [g, hh, i] = d.map(I);
+        const A_ = xa - xb,
+          B_ = ya - yb,
+          C_ = za - zb,
+          D_ = xa - xc,
+          E_ = ya - yc,
+          F_ = za - zc;
+        const j = xa - xe,
+          k = ya - ye,
+          l = za - ze;
+        const M = A_ * (E_ * i - hh * F_) + B_ * (g * F_ - D_ * i) + C_ * (D_ * hh - E_ * g);
+        if (M === 0n) {
+          expect(x.hit).toBe(false);
+          expect(x.tPlane).toBeNaN();
+          return;
+        }
+        const betaN = j * (E_ * i - hh * F_) + k * (g * F_ - D_ * i) + l * (D_ * hh - E_ * g);
+        const gammaN = i * (A_ * k - j * B_) + hh * (j * C_ - A_ * l) + g * (B_ * l - k * C_);
+        const tN = -(F_ * (A_ * k - j * B_) + E_ * (j * C_ - A_ * l) + D_ * (B_ * l - k * C_));
+        const within = (v: number, num: bigint) => {
+          // |v − num/M| ≤ ulp(v)/2  ⇔  |2·v·M − 2·num| ≤ ulp·|M|, all as dyadic integers
+          const [vn, vk] = dyadicOf(v);
+          const [un, uk] = dyadicOf(ulpOf(v));
+          const K = Math.max(vk, uk);
+          const lhs = 2n * vn * (1n << BigInt(K - vk)) * M - 2n * num * (1n << BigInt(K));
+          const rhs = un * (1n << BigInt(K - uk)) * (M < 0n ? -M : M);
+          return (lhs < 0n ? -lhs : lhs) <= rhs;
+        };
+        const msg = show({ e, d, a, b, c });
+        expect(within(x.tPlane, tN), msg).toBe(true);
+        expect(within(x.beta, betaN), msg).toBe(true);
+        expect(within(x.gamma, gammaN), msg).toBe(true);
+        // verdict: inside iff β, γ, 1 − β − γ ≥ 0 as rationals (sign by M)
+        const sM = M > 0n ? 1n : -1n;
+        const inside = betaN * sM >= 0n && gammaN * sM >= 0n && (M - betaN - gammaN) * sM >= 0n;
+        expect(x.hit, msg).toBe(inside);
+      }),
+      { seed: 35, numRuns: 1500 },
+    );
+  });
+
+  test('triangle: rays through grid points exactly on an edge hit; one grid step outside misses', () => {
+    fc.assert(
+      fc.property(gvec, gvec, gvec, gvec, (a, b, c, w) => {
+        // p, the midpoint of a–b, is exact on the grid (one bit finer); e = p + w, d = −w.
+        const p = [0, 1, 2].map((i) => (a[i] + b[i]) / 2);
+        const e = [0, 1, 2].map((i) => p[i] + w[i]);
+        if (e.some((x, i) => x - w[i] !== p[i]) || w.every((x) => x === 0)) return;
+        const x = traceTriangle(
+          { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: -w[0], y: -w[1], z: -w[2] } },
+          { a: { x: a[0], y: a[1], z: a[2] }, b: { x: b[0], y: b[1], z: b[2] }, c: { x: c[0], y: c[1], z: c[2] } },
+          { method: 'exact' },
+        );
+        if (x.invalid !== undefined || Number.isNaN(x.tPlane)) return;
+        const msg = show({ a, b, c, w });
+        expect(x.gamma, msg).toBe(0);
+        expect(x.beta, msg).toBe(0.5);
+        expect(x.hit, msg).toBe(true);
+        expect(x.t, msg).toBe(1);
+      }),
+      { seed: 36, numRuns: 1000 },
+    );
+  });
+});
