@@ -7,6 +7,7 @@
 // measured with, and the page's live error readout.
 
 import type { SphereSteps, TriangleSteps } from './types';
+import { OK, sphereInputCode, triangleInputCode } from './validate';
 
 const F64 = new Float64Array(1);
 const U64 = new BigUint64Array(F64.buffer);
@@ -157,20 +158,47 @@ function roundRoot(h: bigint, A: bigint, D: bigint, sigma: 1 | -1): number {
  * the exact A, B, C, B² − 4AC, t0, t1, |l| each rounded once.
  */
 export function sphereExact(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  r: number,
+  rays: Float64Array,
+  spheres: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   s?: SphereSteps,
 ): number {
+  let hits = 0;
+  for (let k = 0; k < n; k++) {
+    const t = sphereExactOne(rays, 6 * k, spheres, 4 * k, tMin, tMax, s);
+    out[k] = t;
+    if (t !== Infinity) hits++;
+  }
+  return hits;
+}
+
+function sphereExactOne(
+  x: Float64Array,
+  i: number,
+  p: Float64Array,
+  j: number,
+  tMin: number,
+  tMax: number,
+  s?: SphereSteps,
+): number {
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const cx = p[j],
+    cy = p[j + 1],
+    cz = p[j + 2],
+    r = p[j + 3];
+  // Bad input is a miss (the trace reports why before calling).
+  if (sphereInputCode(ox, oy, oz, dx, dy, dz, cx, cy, cz, r, true) !== OK) {
+    if (s !== undefined) s.A = s.B = s.C = s.discriminant = s.t0 = s.t1 = s.perpDistance = NaN;
+    return Infinity;
+  }
   const { ints, shift } = toIntegers([ox, oy, oz, dx, dy, dz, cx, cy, cz, r]);
   const [Ox, Oy, Oz, Dx, Dy, Dz, Cx, Cy, Cz, R] = ints;
   const fx = Ox - Cx,
@@ -240,26 +268,61 @@ export function triangleDegenerateExact(
  * α and t are each correctly rounded. Returns t or +Infinity.
  */
 export function triangleExact(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  ax: number,
-  ay: number,
-  az: number,
-  bx: number,
-  by: number,
-  bz: number,
-  cx: number,
-  cy: number,
-  cz: number,
+  rays: Float64Array,
+  tris: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   cull: boolean,
   s?: TriangleSteps,
 ): number {
+  let hits = 0;
+  for (let k = 0; k < n; k++) {
+    const t = triangleExactOne(rays, 6 * k, tris, 9 * k, tMin, tMax, cull, s);
+    out[k] = t;
+    if (t !== Infinity) hits++;
+  }
+  return hits;
+}
+
+function triangleExactOne(
+  x: Float64Array,
+  i: number,
+  p: Float64Array,
+  j: number,
+  tMin: number,
+  tMax: number,
+  cull: boolean,
+  s?: TriangleSteps,
+): number {
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const ax = p[j],
+    ay = p[j + 1],
+    az = p[j + 2],
+    bx = p[j + 3],
+    by = p[j + 4],
+    bz = p[j + 5];
+  const cx = p[j + 6],
+    cy = p[j + 7],
+    cz = p[j + 8];
+  // Bad input is a miss: non-finite numbers, zero direction, or an exactly degenerate triangle.
+  if (
+    triangleInputCode(ox, oy, oz, dx, dy, dz, ax, ay, az, bx, by, bz, cx, cy, cz, false) !== OK ||
+    triangleDegenerateExact(ax, ay, az, bx, by, bz, cx, cy, cz)
+  ) {
+    if (s !== undefined) {
+      s.beta = s.gamma = s.alpha = s.tPlane = s.det = NaN;
+      s.frontFace = s.culled = false;
+      s.a = s.b = s.c = s.d = s.e = s.f = s.g = s.h = s.i = s.j = s.k = s.l = s.M = NaN;
+    }
+    return Infinity;
+  }
   const { ints, shift } = toIntegers([ox, oy, oz, dx, dy, dz, ax, ay, az, bx, by, bz, cx, cy, cz]);
   const [Ox, Oy, Oz, Dx, Dy, Dz, Ax, Ay, Az, Bx, By, Bz, Cx, Cy, Cz] = ints;
   const e1x = Bx - Ax,

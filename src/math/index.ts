@@ -30,7 +30,7 @@ export {
 } from './trace';
 export { intersectSpheres, intersectTriangles } from './batch';
 export type { SphereBatchOptions, TriangleBatchOptions } from './batch';
-export { sphereTextbook, sphereStable, pickRoot } from './sphere';
+export { sphereTextbook, sphereStable } from './sphere';
 export { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 export { sphereExact, triangleExact, ratToDouble, decompose, isqrt } from './exact';
 export { REASONS } from './validate';

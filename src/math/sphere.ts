@@ -1,27 +1,23 @@
-// Ray–sphere methods. Each takes the ray and sphere as scalars, returns the
-// nearest root in [tMin, tMax] or +Infinity for a miss, and fills `s` with its
-// intermediates only when given one, so the page shows the numbers the batch
-// kernel uses and the kernel allocates nothing. d need not be unit length.
+// Ray–sphere methods. Each runs over packed arrays — rays (ox, oy, oz, dx, dy,
+// dz per ray) and spheres (cx, cy, cz, r) — testing ray k against sphere k for
+// k < n, writes the nearest root in [tMin, tMax] or +Infinity to out[k], and
+// returns the number of hits. traceSphere calls the same function with n = 1
+// and a steps object, so the page shows the very numbers the batch kernel
+// computes; the kernel passes no steps and allocates nothing. The loop lives
+// inside the method so that V8 compiles one tight loop per method, with no
+// call per ray. d need not be unit length.
 //
-// Callers pass tMax ≤ Number.MAX_VALUE (traceSphere and the kernels clamp +∞
-// to it), so an infinite root can never count as a hit.
+// Callers pass tMax ≤ Number.MAX_VALUE (the trace and the kernels clamp +∞ to
+// it), so an infinite root can never count as a hit. Bad input is checked on
+// hits only (a miss is +Infinity either way), with the same test the trace
+// uses to say why.
 
 import type { SphereSteps } from './types';
-
-/**
- * The nearest of t0 ≤ t1 in [tMin, tMax], else +Infinity. Every comparison
- * with NaN is false, so a NaN root is never picked.
- */
-export function pickRoot(t0: number, t1: number, tMin: number, tMax: number): number {
-  if (t0 >= tMin && t0 <= tMax) return t0;
-  if (t1 >= tMin && t1 <= tMax) return t1;
-  return Infinity;
-}
+import { OK, sphereInputCode } from './validate';
 
 /**
  * Textbook: A = d·d, B = 2d·(e − c), C = (e − c)·(e − c) − R², B² − 4AC and
- * t = (−B ∓ √(B² − 4AC))/(2A), exactly as taught. Returns the nearest root in
- * [tMin, tMax] or +Infinity.
+ * t = (−B ∓ √(B² − 4AC))/(2A), exactly as taught.
  *
  * Its known failures are the lesson: B² − 4AC subtracts two nearly equal
  * numbers when the sphere is small and far away (|e − c| ≫ R), so the
@@ -36,56 +32,78 @@ export function pickRoot(t0: number, t1: number, tMin: number, tMax: number): nu
  * −B + √disc cancels.
  */
 export function sphereTextbook(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  r: number,
+  rays: Float64Array,
+  spheres: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   s?: SphereSteps,
 ): number {
-  const fx = ox - cx;
-  const fy = oy - cy;
-  const fz = oz - cz;
-  const A = dx * dx + dy * dy + dz * dz;
-  const B = 2 * (dx * fx + dy * fy + dz * fz);
-  const C = fx * fx + fy * fy + fz * fz - r * r;
-  const disc = B * B - 4 * A * C;
-  if (s !== undefined) {
-    s.A = A;
-    s.B = B;
-    s.C = C;
-    s.discriminant = disc;
-    s.perpDistance = NaN;
+  let hits = 0;
+  for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
+    const dx = rays[i + 3],
+      dy = rays[i + 4],
+      dz = rays[i + 5];
+    const r = spheres[j + 3];
+    const fx = rays[i] - spheres[j];
+    const fy = rays[i + 1] - spheres[j + 1];
+    const fz = rays[i + 2] - spheres[j + 2];
+    const A = dx * dx + dy * dy + dz * dz;
+    const B = 2 * (dx * fx + dy * fy + dz * fz);
+    const C = fx * fx + fy * fy + fz * fz - r * r;
+    const disc = B * B - 4 * A * C;
+    let t = Infinity;
+    let t0 = NaN,
+      t1 = NaN;
+    // disc < 0 (or NaN): no real root, the ray's line misses the sphere.
+    if (disc >= 0) {
+      const sq = Math.sqrt(disc);
+      // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
+      t0 = (-B - sq) / (2 * A);
+      t1 = (-B + sq) / (2 * A);
+      // The nearest root in [tMin, tMax]; comparisons with NaN are false.
+      if (t0 >= tMin && t0 <= tMax) t = t0;
+      else if (t1 >= tMin && t1 <= tMax) t = t1;
+    }
+    if (s !== undefined) {
+      s.A = A;
+      s.B = B;
+      s.C = C;
+      s.discriminant = disc;
+      s.perpDistance = NaN;
+      s.t0 = t0;
+      s.t1 = t1;
+    }
+    if (t !== Infinity) {
+      if (
+        sphereInputCode(
+          rays[i],
+          rays[i + 1],
+          rays[i + 2],
+          dx,
+          dy,
+          dz,
+          spheres[j],
+          spheres[j + 1],
+          spheres[j + 2],
+          r,
+          false,
+        ) === OK
+      )
+        hits++;
+      else t = Infinity;
+    }
+    out[k] = t;
   }
-  // disc < 0 (or NaN): no real root, the ray's line misses the sphere.
-  if (!(disc >= 0)) {
-    if (s !== undefined) s.t0 = s.t1 = NaN;
-    return Infinity;
-  }
-  const sq = Math.sqrt(disc);
-  // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
-  const t0 = (-B - sq) / (2 * A);
-  const t1 = (-B + sq) / (2 * A);
-  if (s !== undefined) {
-    s.t0 = t0;
-    s.t1 = t1;
-  }
-  return pickRoot(t0, t1, tMin, tMax);
+  return hits;
 }
 
 /**
  * Stable: the discriminant from the perpendicular distance and the root pair
  * without cancellation (Haines, Günther and Akenine-Möller, "Precision
  * Improvements for Ray/Sphere Intersection", Ray Tracing Gems ch. 7, 2019;
- * pbrt-v4 Sphere::BasicIntersect does the same). Returns the nearest root in
- * [tMin, tMax] or +Infinity.
+ * pbrt-v4 Sphere::BasicIntersect does the same).
  *
  * With f = e − c and h = d·f (= B/2), the point of the line nearest the centre
  * is c + l with l = f − (h/A)d, and B² − 4AC = 4A(R² − |l|²). |l| is computed
@@ -102,66 +120,86 @@ export function sphereTextbook(
  * precision issue's `robust` method certifies those.
  */
 export function sphereStable(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  r: number,
+  rays: Float64Array,
+  spheres: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   s?: SphereSteps,
 ): number {
-  const fx = ox - cx;
-  const fy = oy - cy;
-  const fz = oz - cz;
-  const A = dx * dx + dy * dy + dz * dz;
-  const h = dx * fx + dy * fy + dz * fz;
-  const C = fx * fx + fy * fy + fz * fz - r * r;
-  const k = h / A;
-  const lx = fx - k * dx;
-  const ly = fy - k * dy;
-  const lz = fz - k * dz;
-  const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
-  // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form.
-  const discQ = A * (r - l) * (r + l);
-  if (s !== undefined) {
-    s.A = A;
-    s.B = 2 * h;
-    s.C = C;
-    s.discriminant = 4 * discQ; // ×4 is exact
-    s.perpDistance = l;
+  let hits = 0;
+  for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
+    const dx = rays[i + 3],
+      dy = rays[i + 4],
+      dz = rays[i + 5];
+    const r = spheres[j + 3];
+    const fx = rays[i] - spheres[j];
+    const fy = rays[i + 1] - spheres[j + 1];
+    const fz = rays[i + 2] - spheres[j + 2];
+    const A = dx * dx + dy * dy + dz * dz;
+    const h = dx * fx + dy * fy + dz * fz;
+    const C = fx * fx + fy * fy + fz * fz - r * r;
+    const kk = h / A;
+    const lx = fx - kk * dx;
+    const ly = fy - kk * dy;
+    const lz = fz - kk * dz;
+    const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+    // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form.
+    const discQ = A * (r - l) * (r + l);
+    let t = Infinity;
+    let t0 = NaN,
+      t1 = NaN;
+    // |l| > R (or NaN): the line passes outside the sphere.
+    if (discQ >= 0) {
+      // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
+      // never cancels; the roots are q/A and C/q (their product is C/A).
+      const sq = Math.sqrt(discQ);
+      const q = h >= 0 ? -(h + sq) : sq - h;
+      if (q === 0) {
+        // q = 0 only when h = 0 and the discriminant is 0: the origin is on the
+        // sphere and the ray is tangent there, a double root at t = −h/A = 0.
+        t0 = t1 = 0;
+      } else {
+        // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0 in IEEE
+        // arithmetic, so a root at the origin reads 0 as in the other methods.
+        const ta = C / q + 0;
+        const tb = q / A;
+        t0 = ta < tb ? ta : tb;
+        t1 = ta < tb ? tb : ta;
+      }
+      if (t0 >= tMin && t0 <= tMax) t = t0;
+      else if (t1 >= tMin && t1 <= tMax) t = t1;
+    }
+    if (s !== undefined) {
+      s.A = A;
+      s.B = 2 * h;
+      s.C = C;
+      s.discriminant = 4 * discQ; // ×4 is exact
+      s.perpDistance = l;
+      s.t0 = t0;
+      s.t1 = t1;
+    }
+    if (t !== Infinity) {
+      if (
+        sphereInputCode(
+          rays[i],
+          rays[i + 1],
+          rays[i + 2],
+          dx,
+          dy,
+          dz,
+          spheres[j],
+          spheres[j + 1],
+          spheres[j + 2],
+          r,
+          false,
+        ) === OK
+      )
+        hits++;
+      else t = Infinity;
+    }
+    out[k] = t;
   }
-  // |l| > R (or NaN): the line passes outside the sphere.
-  if (!(discQ >= 0)) {
-    if (s !== undefined) s.t0 = s.t1 = NaN;
-    return Infinity;
-  }
-  // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
-  // never cancels; the roots are q/A and C/q (their product is C/A).
-  const sq = Math.sqrt(discQ);
-  const q = h >= 0 ? -(h + sq) : sq - h;
-  let t0: number;
-  let t1: number;
-  if (q === 0) {
-    // q = 0 only when h = 0 and the discriminant is 0: the origin is on the
-    // sphere and the ray is tangent there, a double root at t = −h/A = 0.
-    t0 = t1 = 0;
-  } else {
-    // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0 in IEEE
-    // arithmetic, so a root at the origin reads 0 as in the other methods.
-    const ta = C / q + 0;
-    const tb = q / A;
-    t0 = ta < tb ? ta : tb;
-    t1 = ta < tb ? tb : ta;
-  }
-  if (s !== undefined) {
-    s.t0 = t0;
-    s.t1 = t1;
-  }
-  return pickRoot(t0, t1, tMin, tMax);
+  return hits;
 }

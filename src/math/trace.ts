@@ -23,6 +23,12 @@ import type { Vec3 } from './vec3';
 export type SphereCore = typeof sphereStable;
 export type TriangleCore = typeof triangleCramer;
 
+// One ray and one primitive packed as the methods read them (module scratch:
+// tracing allocates nothing when given `out`).
+const RAY = new Float64Array(6);
+const PRIM = new Float64Array(9);
+const T = new Float64Array(1);
+
 /** The float64 implementation of each sphere method (robust arrives with the precision work). */
 export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = {
   textbook: sphereTextbook,
@@ -154,7 +160,18 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
     trace.invalid = REASONS[code];
     return trace;
   }
-  const t = core(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, range[0], range[1], trace);
+  RAY[0] = e.x;
+  RAY[1] = e.y;
+  RAY[2] = e.z;
+  RAY[3] = d.x;
+  RAY[4] = d.y;
+  RAY[5] = d.z;
+  PRIM[0] = c.x;
+  PRIM[1] = c.y;
+  PRIM[2] = c.z;
+  PRIM[3] = R;
+  core(RAY, PRIM, T, 1, range[0], range[1], trace);
+  const t = T[0];
   trace.originInside = trace.C < 0;
   if (t === Infinity) return trace;
   trace.hit = true;
@@ -234,27 +251,23 @@ export function traceTriangle(
   trace.normal.y = ny / nl;
   trace.normal.z = nz / nl;
   const cull = options.cullBackfaces === true;
-  const t = core(
-    e.x,
-    e.y,
-    e.z,
-    d.x,
-    d.y,
-    d.z,
-    a.x,
-    a.y,
-    a.z,
-    b.x,
-    b.y,
-    b.z,
-    c.x,
-    c.y,
-    c.z,
-    range[0],
-    range[1],
-    cull,
-    trace,
-  );
+  RAY[0] = e.x;
+  RAY[1] = e.y;
+  RAY[2] = e.z;
+  RAY[3] = d.x;
+  RAY[4] = d.y;
+  RAY[5] = d.z;
+  PRIM[0] = a.x;
+  PRIM[1] = a.y;
+  PRIM[2] = a.z;
+  PRIM[3] = b.x;
+  PRIM[4] = b.y;
+  PRIM[5] = b.z;
+  PRIM[6] = c.x;
+  PRIM[7] = c.y;
+  PRIM[8] = c.z;
+  core(RAY, PRIM, T, 1, range[0], range[1], cull, trace);
+  const t = T[0];
   if (t === Infinity) return trace;
   trace.hit = true;
   trace.t = t;

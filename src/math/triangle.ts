@@ -1,11 +1,40 @@
-// Ray–triangle methods. Each takes the ray and triangle as scalars, returns
-// the ray's t where it meets the closed triangle inside [tMin, tMax] or
-// +Infinity for a miss, and fills `s` with its intermediates only when given
-// one. d need not be unit length; a ray through an edge or vertex hits.
-// Every method computes all its quantities before it decides, so on a miss the
-// page can show which condition failed. Callers pass tMax ≤ Number.MAX_VALUE.
+// Ray–triangle methods. Each runs over packed arrays — rays (ox, oy, oz, dx,
+// dy, dz per ray) and triangles (ax, ay, az, bx, …, cz) — testing ray k
+// against triangle k for k < n, writes t where the ray meets the closed
+// triangle inside [tMin, tMax], or +Infinity, to out[k], and returns the
+// number of hits. traceTriangle calls the same function with n = 1 and a steps
+// object; the kernels pass none. d need not be unit length; a ray through an
+// edge or vertex hits. Every method computes all its quantities before it
+// decides, so on a miss the page can show which condition failed. Callers
+// pass tMax ≤ Number.MAX_VALUE; bad input is checked on hits only, with the
+// trace's own test.
 
 import type { TriangleSteps } from './types';
+import { OK, triangleInputCode } from './validate';
+
+/** A hit survives only valid input (the trace's `invalid` is a miss). */
+function valid(x: Float64Array, i: number, p: Float64Array, j: number): boolean {
+  return (
+    triangleInputCode(
+      x[i],
+      x[i + 1],
+      x[i + 2],
+      x[i + 3],
+      x[i + 4],
+      x[i + 5],
+      p[j],
+      p[j + 1],
+      p[j + 2],
+      p[j + 3],
+      p[j + 4],
+      p[j + 5],
+      p[j + 6],
+      p[j + 7],
+      p[j + 8],
+      true,
+    ) === OK
+  );
+}
 
 /** Writes the quantities every method shares and clears Shirley's entries. */
 function fillCommon(
@@ -51,70 +80,90 @@ function clearCramer(s: TriangleSteps): void {
  * rays and slivers are the precision issue's hard cases.
  */
 export function triangleCramer(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  ax: number,
-  ay: number,
-  az: number,
-  bx: number,
-  by: number,
-  bz: number,
-  cx: number,
-  cy: number,
-  cz: number,
+  rays: Float64Array,
+  tris: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   cull: boolean,
   s?: TriangleSteps,
 ): number {
-  const a = ax - bx,
-    b = ay - by,
-    c = az - bz;
-  const d = ax - cx,
-    e = ay - cy,
-    f = az - cz;
-  const g = dx,
-    h = dy,
-    i = dz;
-  const j = ax - ox,
-    k = ay - oy,
-    l = az - oz;
-  const eihf = e * i - h * f;
-  const gfdi = g * f - d * i;
-  const dheg = d * h - e * g;
-  const M = a * eihf + b * gfdi + c * dheg;
-  const akjb = a * k - j * b;
-  const jcal = j * c - a * l;
-  const blkc = b * l - k * c;
-  // M = 0: the ray is parallel to the plane, or the triangle is degenerate.
-  const parallel = M === 0;
-  const beta = parallel ? NaN : (j * eihf + k * gfdi + l * dheg) / M;
-  const gamma = parallel ? NaN : (i * akjb + h * jcal + g * blkc) / M;
-  const t = parallel ? NaN : -(f * akjb + e * jcal + d * blkc) / M;
-  const culled = cull && M > 0;
-  if (s !== undefined) {
-    fillCommon(s, beta, gamma, 1 - beta - gamma, t, M, M < 0, culled);
-    s.a = a;
-    s.b = b;
-    s.c = c;
-    s.d = d;
-    s.e = e;
-    s.f = f;
-    s.g = g;
-    s.h = h;
-    s.i = i;
-    s.j = j;
-    s.k = k;
-    s.l = l;
-    s.M = M;
+  let hits = 0;
+  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+    const ox = rays[ri],
+      oy = rays[ri + 1],
+      oz = rays[ri + 2];
+    const dx = rays[ri + 3],
+      dy = rays[ri + 4],
+      dz = rays[ri + 5];
+    const ax = tris[pj],
+      ay = tris[pj + 1],
+      az = tris[pj + 2];
+    const bx = tris[pj + 3],
+      by = tris[pj + 4],
+      bz = tris[pj + 5];
+    const cx = tris[pj + 6],
+      cy = tris[pj + 7],
+      cz = tris[pj + 8];
+    const a = ax - bx,
+      b = ay - by,
+      c = az - bz;
+    const d = ax - cx,
+      e = ay - cy,
+      f = az - cz;
+    const g = dx,
+      h = dy,
+      i = dz;
+    const j = ax - ox,
+      k = ay - oy,
+      l = az - oz;
+    const eihf = e * i - h * f;
+    const gfdi = g * f - d * i;
+    const dheg = d * h - e * g;
+    const M = a * eihf + b * gfdi + c * dheg;
+    const akjb = a * k - j * b;
+    const jcal = j * c - a * l;
+    const blkc = b * l - k * c;
+    // M = 0: the ray is parallel to the plane, or the triangle is degenerate.
+    const parallel = M === 0;
+    const beta = parallel ? NaN : (j * eihf + k * gfdi + l * dheg) / M;
+    const gamma = parallel ? NaN : (i * akjb + h * jcal + g * blkc) / M;
+    const t = parallel ? NaN : -(f * akjb + e * jcal + d * blkc) / M;
+    const culled = cull && M > 0;
+    if (s !== undefined) {
+      fillCommon(s, beta, gamma, 1 - beta - gamma, t, M, M < 0, culled);
+      s.a = a;
+      s.b = b;
+      s.c = c;
+      s.d = d;
+      s.e = e;
+      s.f = f;
+      s.g = g;
+      s.h = h;
+      s.i = i;
+      s.j = j;
+      s.k = k;
+      s.l = l;
+      s.M = M;
+    }
+    // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
+    let tk = Infinity;
+    if (
+      !culled &&
+      beta >= 0 &&
+      gamma >= 0 &&
+      beta + gamma <= 1 &&
+      t >= tMin &&
+      t <= tMax &&
+      valid(rays, ri, tris, pj)
+    ) {
+      tk = t + 0; // +0, never −0
+      hits++;
+    }
+    out[m] = tk;
   }
-  // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
-  if (!culled && beta >= 0 && gamma >= 0 && beta + gamma <= 1 && t >= tMin && t <= tMax) return t + 0; // +0, never −0
-  return Infinity;
+  return hits;
 }
 
 /**
@@ -126,56 +175,77 @@ export function triangleCramer(
  * Bound: as for cramer (β, γ 48.5·2⁻⁵³ and tPlane 10 ulps measured).
  */
 export function triangleMollerTrumbore(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  ax: number,
-  ay: number,
-  az: number,
-  bx: number,
-  by: number,
-  bz: number,
-  cx: number,
-  cy: number,
-  cz: number,
+  rays: Float64Array,
+  tris: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   cull: boolean,
   s?: TriangleSteps,
 ): number {
-  const e1x = bx - ax,
-    e1y = by - ay,
-    e1z = bz - az;
-  const e2x = cx - ax,
-    e2y = cy - ay,
-    e2z = cz - az;
-  // P = d × e2
-  const px = dy * e2z - dz * e2y;
-  const py = dz * e2x - dx * e2z;
-  const pz = dx * e2y - dy * e2x;
-  const det = e1x * px + e1y * py + e1z * pz;
-  const sx = ox - ax,
-    sy = oy - ay,
-    sz = oz - az;
-  // Q = s × e1
-  const qx = sy * e1z - sz * e1y;
-  const qy = sz * e1x - sx * e1z;
-  const qz = sx * e1y - sy * e1x;
-  // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
-  const inv = det === 0 ? NaN : 1 / det;
-  const beta = (sx * px + sy * py + sz * pz) * inv;
-  const gamma = (dx * qx + dy * qy + dz * qz) * inv;
-  const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
-  const culled = cull && det < 0;
-  if (s !== undefined) {
-    fillCommon(s, beta, gamma, 1 - beta - gamma, t, det, det > 0, culled);
-    clearCramer(s);
+  let hits = 0;
+  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+    const ox = rays[ri],
+      oy = rays[ri + 1],
+      oz = rays[ri + 2];
+    const dx = rays[ri + 3],
+      dy = rays[ri + 4],
+      dz = rays[ri + 5];
+    const ax = tris[pj],
+      ay = tris[pj + 1],
+      az = tris[pj + 2];
+    const bx = tris[pj + 3],
+      by = tris[pj + 4],
+      bz = tris[pj + 5];
+    const cx = tris[pj + 6],
+      cy = tris[pj + 7],
+      cz = tris[pj + 8];
+    const e1x = bx - ax,
+      e1y = by - ay,
+      e1z = bz - az;
+    const e2x = cx - ax,
+      e2y = cy - ay,
+      e2z = cz - az;
+    // P = d × e2
+    const px = dy * e2z - dz * e2y;
+    const py = dz * e2x - dx * e2z;
+    const pz = dx * e2y - dy * e2x;
+    const det = e1x * px + e1y * py + e1z * pz;
+    const sx = ox - ax,
+      sy = oy - ay,
+      sz = oz - az;
+    // Q = s × e1
+    const qx = sy * e1z - sz * e1y;
+    const qy = sz * e1x - sx * e1z;
+    const qz = sx * e1y - sy * e1x;
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
+    const inv = det === 0 ? NaN : 1 / det;
+    const beta = (sx * px + sy * py + sz * pz) * inv;
+    const gamma = (dx * qx + dy * qy + dz * qz) * inv;
+    const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+    const culled = cull && det < 0;
+    if (s !== undefined) {
+      fillCommon(s, beta, gamma, 1 - beta - gamma, t, det, det > 0, culled);
+      clearCramer(s);
+    }
+    // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
+    let tk = Infinity;
+    if (
+      !culled &&
+      beta >= 0 &&
+      gamma >= 0 &&
+      beta + gamma <= 1 &&
+      t >= tMin &&
+      t <= tMax &&
+      valid(rays, ri, tris, pj)
+    ) {
+      tk = t + 0; // +0, never −0
+      hits++;
+    }
+    out[m] = tk;
   }
-  if (!culled && beta >= 0 && gamma >= 0 && beta + gamma <= 1 && t >= tMin && t <= tMax) return t + 0; // +0, never −0
-  return Infinity;
+  return hits;
 }
 
 /**
@@ -194,81 +264,99 @@ export function triangleMollerTrumbore(
  * verdict is consistent across shared edges in any case.
  */
 export function triangleWatertight(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  ax: number,
-  ay: number,
-  az: number,
-  bx: number,
-  by: number,
-  bz: number,
-  cx: number,
-  cy: number,
-  cz: number,
+  rays: Float64Array,
+  tris: Float64Array,
+  out: Float64Array,
+  n: number,
   tMin: number,
   tMax: number,
   cull: boolean,
   s?: TriangleSteps,
 ): number {
-  // kz: the dimension where |d| is largest; (kx, ky, kz) a cyclic permutation.
-  const adx = Math.abs(dx),
-    ady = Math.abs(dy),
-    adz = Math.abs(dz);
-  const kz = adx >= ady ? (adx >= adz ? 0 : 2) : ady >= adz ? 1 : 2;
-  let kx = kz === 2 ? 0 : kz + 1;
-  let ky = kx === 2 ? 0 : kx + 1;
-  const dkz = kz === 0 ? dx : kz === 1 ? dy : dz;
-  if (dkz < 0) {
-    // Swapping kx and ky mirrors the projection, keeping front faces at det > 0.
-    const tmp = kx;
-    kx = ky;
-    ky = tmp;
+  let hits = 0;
+  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+    const ox = rays[ri],
+      oy = rays[ri + 1],
+      oz = rays[ri + 2];
+    const dx = rays[ri + 3],
+      dy = rays[ri + 4],
+      dz = rays[ri + 5];
+    const ax = tris[pj],
+      ay = tris[pj + 1],
+      az = tris[pj + 2];
+    const bx = tris[pj + 3],
+      by = tris[pj + 4],
+      bz = tris[pj + 5];
+    const cx = tris[pj + 6],
+      cy = tris[pj + 7],
+      cz = tris[pj + 8];
+    // Vertices relative to the origin.
+    const Ax0 = ax - ox,
+      Ay0 = ay - oy,
+      Az0 = az - oz;
+    const Bx0 = bx - ox,
+      By0 = by - oy,
+      Bz0 = bz - oz;
+    const Cx0 = cx - ox,
+      Cy0 = cy - oy,
+      Cz0 = cz - oz;
+    // kz: the dimension where |d| is largest, (kx, ky, kz) a cyclic permutation
+    // of (x, y, z); kx and ky swap when d_kz < 0, which mirrors the projection
+    // and keeps front faces at det > 0. One branch tree reads every component
+    // already permuted.
+    const adx = Math.abs(dx),
+      ady = Math.abs(dy),
+      adz = Math.abs(dz);
+    let dkx: number, dky: number, dkz: number;
+    let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
+    let Ckx: number, Cky: number, Ckz: number;
+    // prettier-ignore
+    if (adx >= ady && adx >= adz) {
+      dkz = dx; Akz = Ax0; Bkz = Bx0; Ckz = Cx0;
+      if (dx >= 0) { dkx = dy; dky = dz; Akx = Ay0; Aky = Az0; Bkx = By0; Bky = Bz0; Ckx = Cy0; Cky = Cz0; }
+      else { dkx = dz; dky = dy; Akx = Az0; Aky = Ay0; Bkx = Bz0; Bky = By0; Ckx = Cz0; Cky = Cy0; }
+    } else if (ady >= adz) {
+      dkz = dy; Akz = Ay0; Bkz = By0; Ckz = Cy0;
+      if (dy >= 0) { dkx = dz; dky = dx; Akx = Az0; Aky = Ax0; Bkx = Bz0; Bky = Bx0; Ckx = Cz0; Cky = Cx0; }
+      else { dkx = dx; dky = dz; Akx = Ax0; Aky = Az0; Bkx = Bx0; Bky = Bz0; Ckx = Cx0; Cky = Cz0; }
+    } else {
+      dkz = dz; Akz = Az0; Bkz = Bz0; Ckz = Cz0;
+      if (dz >= 0) { dkx = dx; dky = dy; Akx = Ax0; Aky = Ay0; Bkx = Bx0; Bky = By0; Ckx = Cx0; Cky = Cy0; }
+      else { dkx = dy; dky = dx; Akx = Ay0; Aky = Ax0; Bkx = By0; Bky = Bx0; Ckx = Cy0; Cky = Cx0; }
+    }
+    // Shear so the ray becomes the +kz axis.
+    const Sx = dkx / dkz;
+    const Sy = dky / dkz;
+    const Sz = 1 / dkz;
+    const Ax = Akx - Sx * Akz,
+      Ay = Aky - Sy * Akz;
+    const Bx = Bkx - Sx * Bkz,
+      By = Bky - Sy * Bkz;
+    const Cx = Ckx - Sx * Ckz,
+      Cy = Cky - Sy * Ckz;
+    // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
+    const U = Cx * By - Cy * Bx;
+    const V = Ax * Cy - Ay * Cx;
+    const W = Bx * Ay - By * Ax;
+    const outside = (U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0);
+    const det = U + V + W;
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
+    const inv = det === 0 ? NaN : 1 / det;
+    const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
+    const t = T * inv;
+    const culled = cull && det < 0;
+    if (s !== undefined) {
+      const beta = V * inv;
+      const gamma = W * inv;
+      fillCommon(s, beta, gamma, U * inv, t, det, det > 0, culled);
+      clearCramer(s);
+    }
+    let tk = Infinity;
+    if (!outside && !culled && t >= tMin && t <= tMax && valid(rays, ri, tris, pj)) {
+      tk = t + 0; // +0, never −0
+      hits++;
+    }
+    out[m] = tk;
   }
-  const dkx = kx === 0 ? dx : kx === 1 ? dy : dz;
-  const dky = ky === 0 ? dx : ky === 1 ? dy : dz;
-  const Sx = dkx / dkz;
-  const Sy = dky / dkz;
-  const Sz = 1 / dkz;
-  // Vertices relative to the origin, permuted.
-  const Ax0 = ax - ox,
-    Ay0 = ay - oy,
-    Az0 = az - oz;
-  const Bx0 = bx - ox,
-    By0 = by - oy,
-    Bz0 = bz - oz;
-  const Cx0 = cx - ox,
-    Cy0 = cy - oy,
-    Cz0 = cz - oz;
-  const Akz = kz === 0 ? Ax0 : kz === 1 ? Ay0 : Az0;
-  const Bkz = kz === 0 ? Bx0 : kz === 1 ? By0 : Bz0;
-  const Ckz = kz === 0 ? Cx0 : kz === 1 ? Cy0 : Cz0;
-  const Ax = (kx === 0 ? Ax0 : kx === 1 ? Ay0 : Az0) - Sx * Akz;
-  const Ay = (ky === 0 ? Ax0 : ky === 1 ? Ay0 : Az0) - Sy * Akz;
-  const Bx = (kx === 0 ? Bx0 : kx === 1 ? By0 : Bz0) - Sx * Bkz;
-  const By = (ky === 0 ? Bx0 : ky === 1 ? By0 : Bz0) - Sy * Bkz;
-  const Cx = (kx === 0 ? Cx0 : kx === 1 ? Cy0 : Cz0) - Sx * Ckz;
-  const Cy = (ky === 0 ? Cx0 : ky === 1 ? Cy0 : Cz0) - Sy * Ckz;
-  // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
-  const U = Cx * By - Cy * Bx;
-  const V = Ax * Cy - Ay * Cx;
-  const W = Bx * Ay - By * Ax;
-  const outside = (U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0);
-  const det = U + V + W;
-  // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
-  const inv = det === 0 ? NaN : 1 / det;
-  const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
-  const t = T * inv;
-  const culled = cull && det < 0;
-  if (s !== undefined) {
-    const beta = V * inv;
-    const gamma = W * inv;
-    fillCommon(s, beta, gamma, U * inv, t, det, det > 0, culled);
-    clearCramer(s);
-  }
-  if (!outside && !culled && t >= tMin && t <= tMax) return t + 0; // +0, never −0
-  return Infinity;
+  return hits;
 }
