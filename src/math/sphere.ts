@@ -13,7 +13,37 @@
 // uses to say why.
 
 import type { SphereSteps } from './types';
-import { OK, sphereInputCode } from './validate';
+
+// Branch-free choice between two doubles: SEL[flag] with flag 0 or 1, after
+// writing both. A hit or miss is a coin toss on the benchmark's scene, and a
+// mispredicted branch costs more than the whole intersection (measured: the
+// same loop ran 2× faster on data sorted so that hits came first), so the
+// kernels decide with comparisons turned into 0/1 and these two slots.
+// V8 compiles `(a < b) | 0` to a flag, not a jump.
+const SEL = new Float64Array(2);
+
+/** A comparison as 0 or 1 (`| 0` converts the boolean without a branch). */
+const bit = (b: boolean): number => (b as unknown as number) | 0;
+
+/**
+ * The validity test of validate.ts (sphereInputCode === OK) as 0/1 without
+ * branches: every input finite, d·d in (0, ∞), r > 0. x·0 is 0 for finite x
+ * and NaN otherwise; A·0 === 0 and A > 0 say d is finite, nonzero and d·d
+ * neither overflows nor underflows.
+ */
+function validBits(
+  ox: number,
+  oy: number,
+  oz: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  r: number,
+  A: number,
+): number {
+  const z = ox * 0 + oy * 0 + (oz * 0 + cx * 0) + (cy * 0 + cz * 0 + (A * 0 + r * 0));
+  return bit(z === 0) & bit(r > 0) & bit(A > 0);
+}
 
 /**
  * Textbook: A = d·d, B = 2d·(e − c), C = (e − c)·(e − c) − R², B² − 4AC and
@@ -53,19 +83,19 @@ export function sphereTextbook(
     const B = 2 * (dx * fx + dy * fy + dz * fz);
     const C = fx * fx + fy * fy + fz * fz - r * r;
     const disc = B * B - 4 * A * C;
-    let t = Infinity;
-    let t0 = NaN,
-      t1 = NaN;
-    // disc < 0 (or NaN): no real root, the ray's line misses the sphere.
-    if (disc >= 0) {
-      const sq = Math.sqrt(disc);
-      // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
-      t0 = (-B - sq) / (2 * A);
-      t1 = (-B + sq) / (2 * A);
-      // The nearest root in [tMin, tMax]; comparisons with NaN are false.
-      if (t0 >= tMin && t0 <= tMax) t = t0;
-      else if (t1 >= tMin && t1 <= tMax) t = t1;
-    }
+    // disc < 0 (or NaN): no real root; √ gives NaN and every test below fails.
+    const sq = Math.sqrt(disc);
+    // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
+    const t0 = (-B - sq) / (2 * A);
+    const t1 = (-B + sq) / (2 * A);
+    // The nearest root in [tMin, tMax]: t0 if it is ≥ tMin, else t1.
+    SEL[0] = t1;
+    SEL[1] = t0;
+    const t = SEL[bit(t0 >= tMin)];
+    const hit =
+      bit(t >= tMin) &
+      bit(t <= tMax) &
+      validBits(rays[i], rays[i + 1], rays[i + 2], spheres[j], spheres[j + 1], spheres[j + 2], r, A);
     if (s !== undefined) {
       s.A = A;
       s.B = B;
@@ -75,26 +105,10 @@ export function sphereTextbook(
       s.t0 = t0;
       s.t1 = t1;
     }
-    if (t !== Infinity) {
-      if (
-        sphereInputCode(
-          rays[i],
-          rays[i + 1],
-          rays[i + 2],
-          dx,
-          dy,
-          dz,
-          spheres[j],
-          spheres[j + 1],
-          spheres[j + 2],
-          r,
-          false,
-        ) === OK
-      )
-        hits++;
-      else t = Infinity;
-    }
-    out[k] = t;
+    SEL[0] = Infinity;
+    SEL[1] = t;
+    out[k] = SEL[hit];
+    hits += hit;
   }
   return hits;
 }
@@ -150,7 +164,9 @@ export function sphereStable(
     let t = Infinity;
     let t0 = NaN,
       t1 = NaN;
-    // |l| > R (or NaN): the line passes outside the sphere.
+    // |l| > R (or NaN): the line passes outside the sphere. (A branch here,
+    // unlike textbook's branch-free choice: with two square roots and three
+    // divisions on the hit path, skipping them on a miss wins; measured.)
     if (discQ >= 0) {
       // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
       // never cancels; the roots are q/A and C/q (their product is C/A).
@@ -180,25 +196,12 @@ export function sphereStable(
       s.t0 = t0;
       s.t1 = t1;
     }
-    if (t !== Infinity) {
-      if (
-        sphereInputCode(
-          rays[i],
-          rays[i + 1],
-          rays[i + 2],
-          dx,
-          dy,
-          dz,
-          spheres[j],
-          spheres[j + 1],
-          spheres[j + 2],
-          r,
-          false,
-        ) === OK
-      )
-        hits++;
-      else t = Infinity;
-    }
+    if (
+      t !== Infinity &&
+      validBits(rays[i], rays[i + 1], rays[i + 2], spheres[j], spheres[j + 1], spheres[j + 2], r, A) === 1
+    )
+      hits++;
+    else t = Infinity;
     out[k] = t;
   }
   return hits;
