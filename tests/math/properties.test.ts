@@ -159,11 +159,14 @@ describe('sphere properties', () => {
     fc.assert(
       fc.property(sphereCase, ({ e, d, c, R }) => {
         const steps = { A: 0, B: 0, C: 0, discriminant: 0, t0: 0, t1: 0, perpDistance: 0 };
-        const x = new Float64Array([...e, ...d]), p = new Float64Array([...c, R]);
-        const o1 = new Float64Array(1), o2 = new Float64Array(1);
+        const x = new Float64Array([...e, ...d]),
+          p = new Float64Array([...c, R]);
+        const o1 = new Float64Array(1),
+          o2 = new Float64Array(1);
         fn(x, p, o1, 1, 0, Number.MAX_VALUE);
         fn(x, p, o2, 1, 0, Number.MAX_VALUE, steps);
-        const a = o1[0], b = o2[0];
+        const a = o1[0],
+          b = o2[0];
         expect(b).toBe(a);
       }),
       { seed: 17, numRuns: RUNS },
@@ -286,11 +289,14 @@ describe('triangle properties', () => {
     fc.assert(
       fc.property(triangleCase, fc.boolean(), ({ e, d, a, b, c }, cull) => {
         const steps = traceT({ e, d, a, b, c }, 'cramer'); // any TriangleSteps-shaped object
-        const r = new Float64Array([...e, ...d]), p = new Float64Array([...a, ...b, ...c]);
-        const o1 = new Float64Array(1), o2 = new Float64Array(1);
+        const r = new Float64Array([...e, ...d]),
+          p = new Float64Array([...a, ...b, ...c]);
+        const o1 = new Float64Array(1),
+          o2 = new Float64Array(1);
         fn(r, p, o1, 1, 0, Number.MAX_VALUE, cull);
         fn(r, p, o2, 1, 0, Number.MAX_VALUE, cull, steps);
-        const x = o1[0], y = o2[0];
+        const x = o1[0],
+          y = o2[0];
         expect(y).toBe(x);
       }),
       { seed: 26, numRuns: RUNS },
