@@ -86,8 +86,11 @@ export function sphereTextbook(
     // disc < 0 (or NaN): no real root; √ gives NaN and every test below fails.
     const sq = Math.sqrt(disc);
     // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
-    const t0 = (-B - sq) / (2 * A);
-    const t1 = (-B + sq) / (2 * A);
+    // One division, 1/(2A), shared by both roots (each root then has two
+    // roundings where (−B ∓ √disc)/(2A) has one; the bound counts them).
+    const inv2A = 0.5 / A;
+    const t0 = (-B - sq) * inv2A;
+    const t1 = (-B + sq) * inv2A;
     // The nearest root in [tMin, tMax]: t0 if it is ≥ tMin, else t1.
     SEL[0] = t1;
     SEL[1] = t0;
@@ -158,7 +161,16 @@ export function sphereStable(
     const lx = fx - kk * dx;
     const ly = fy - kk * dy;
     const lz = fz - kk * dz;
-    const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+    const l2 = lx * lx + ly * ly + lz * lz;
+    // Without steps to fill, a line that clearly passes outside stops before
+    // the square roots: l2 > (1 + 2⁻²³)·fl(R²) gives fl(√l2) > R despite the
+    // three roundings involved (each at most 2⁻⁵³), so the full path would
+    // miss too; the verdict is the same, only sooner.
+    if (l2 > 1.00000011920928955 * (r * r) && s === undefined) {
+      out[k] = Infinity;
+      continue;
+    }
+    const l = Math.sqrt(l2);
     // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form.
     const discQ = A * (r - l) * (r + l);
     let t = Infinity;

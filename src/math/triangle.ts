@@ -10,6 +10,7 @@
 // trace's own test.
 
 import type { TriangleSteps } from './types';
+import { bit } from './bits';
 import { OK, triangleInputCode } from './validate';
 
 /** A hit survives only valid input (the trace's `invalid` is a miss). */
@@ -126,10 +127,12 @@ export function triangleCramer(
     const jcal = j * c - a * l;
     const blkc = b * l - k * c;
     // M = 0: the ray is parallel to the plane, or the triangle is degenerate.
-    const parallel = M === 0;
-    const beta = parallel ? NaN : (j * eihf + k * gfdi + l * dheg) / M;
-    const gamma = parallel ? NaN : (i * akjb + h * jcal + g * blkc) / M;
-    const t = parallel ? NaN : -(f * akjb + e * jcal + d * blkc) / M;
+    // One division shared by β, γ and t (each then has two roundings, not
+    // one; the bound below counts them). M = 0 gives NaN for all three.
+    const invM = M === 0 ? NaN : 1 / M;
+    const beta = (j * eihf + k * gfdi + l * dheg) * invM;
+    const gamma = (i * akjb + h * jcal + g * blkc) * invM;
+    const t = -(f * akjb + e * jcal + d * blkc) * invM;
     const culled = cull && M > 0;
     if (s !== undefined) {
       fillCommon(s, beta, gamma, 1 - beta - gamma, t, M, M < 0, culled);
@@ -148,16 +151,10 @@ export function triangleCramer(
       s.M = M;
     }
     // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
+    const inside =
+      bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(beta + gamma <= 1) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;
-    if (
-      !culled &&
-      beta >= 0 &&
-      gamma >= 0 &&
-      beta + gamma <= 1 &&
-      t >= tMin &&
-      t <= tMax &&
-      valid(rays, ri, tris, pj)
-    ) {
+    if (inside === 1 && valid(rays, ri, tris, pj)) {
       tk = t + 0; // +0, never −0
       hits++;
     }
@@ -230,16 +227,10 @@ export function triangleMollerTrumbore(
       clearCramer(s);
     }
     // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
+    const inside =
+      bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(beta + gamma <= 1) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;
-    if (
-      !culled &&
-      beta >= 0 &&
-      gamma >= 0 &&
-      beta + gamma <= 1 &&
-      t >= tMin &&
-      t <= tMax &&
-      valid(rays, ri, tris, pj)
-    ) {
+    if (inside === 1 && valid(rays, ri, tris, pj)) {
       tk = t + 0; // +0, never −0
       hits++;
     }
@@ -338,7 +329,14 @@ export function triangleWatertight(
     const U = Cx * By - Cy * Bx;
     const V = Ax * Cy - Ay * Cx;
     const W = Bx * Ay - By * Ax;
-    const outside = (U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0);
+    // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
+    const outside = (bit(U < 0) | bit(V < 0) | bit(W < 0)) & (bit(U > 0) | bit(V > 0) | bit(W > 0));
+    // Without steps to fill, an outside ray stops here, before the division
+    // (as in the paper); with steps the page needs det, t, α, β, γ anyway.
+    if (outside === 1 && s === undefined) {
+      out[m] = Infinity;
+      continue;
+    }
     const det = U + V + W;
     // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
     const inv = det === 0 ? NaN : 1 / det;
@@ -351,8 +349,9 @@ export function triangleWatertight(
       fillCommon(s, beta, gamma, U * inv, t, det, det > 0, culled);
       clearCramer(s);
     }
+    const inside = (outside ^ 1) & bit(!culled) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;
-    if (!outside && !culled && t >= tMin && t <= tMax && valid(rays, ri, tris, pj)) {
+    if (inside === 1 && valid(rays, ri, tris, pj)) {
       tk = t + 0; // +0, never −0
       hits++;
     }
