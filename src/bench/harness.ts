@@ -30,7 +30,7 @@ export function median(xs: number[]): number {
  * in an order rotated by the round, so drift in the machine's speed falls on
  * all of them alike.
  */
-export function timeInterleaved(contestants: Contestant[], n: number, rounds = 21, warmup = 5): Timing[] {
+export function timeInterleaved(contestants: Contestant[], n: number, rounds = 21, warmup = 20): Timing[] {
   const times = contestants.map(() => [] as number[]);
   const hits = contestants.map(() => 0);
   for (let w = 0; w < warmup; w++) for (const c of contestants) c.run();
