@@ -3,7 +3,7 @@
 // ../shared/DESIGN.md; tests/math holds it to it.
 
 export type { Vec3 } from './vec3';
-export { vec3, dot, sub, cross, length } from './vec3';
+export { vec3, dot, sub, cross, length, rayPoint, sphereNormal, copy, set } from './vec3';
 export type {
   Ray,
   Sphere,
@@ -34,3 +34,6 @@ export { sphereTextbook, sphereStable } from './sphere';
 export { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 export { sphereExact, triangleExact, ratToDouble, decompose, isqrt } from './exact';
 export { REASONS } from './validate';
+export { ulpDistance } from './ulp';
+export { computeSlips, createSlips } from './slips';
+export type { Slips } from './slips';

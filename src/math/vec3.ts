@@ -62,3 +62,19 @@ export function length(v: Vec3): number {
 export function isFiniteVec3(v: Vec3): boolean {
   return Number.isFinite(v.x) && Number.isFinite(v.y) && Number.isFinite(v.z);
 }
+
+/** out = e + t·d, the ray's point at t; returns out. */
+export function rayPoint(out: Vec3, e: Vec3, d: Vec3, t: number): Vec3 {
+  out.x = e.x + t * d.x;
+  out.y = e.y + t * d.y;
+  out.z = e.z + t * d.z;
+  return out;
+}
+
+/** out = (p − c)/R, the sphere's outward unit normal at a point p on it; returns out. */
+export function sphereNormal(out: Vec3, c: Vec3, R: number, p: Vec3): Vec3 {
+  out.x = (p.x - c.x) / R;
+  out.y = (p.y - c.y) / R;
+  out.z = (p.z - c.z) / R;
+  return out;
+}

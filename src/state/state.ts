@@ -1,0 +1,74 @@
+// The scene as one plain, serialisable state object: the single source of
+// truth. Handles, inputs and presets write to it; scene and panels are
+// functions of it (and of the traces computed from it).
+
+import type { Precision, SphereMethod, TriangleMethod, Vec3 } from '../math';
+
+export type View = 'both' | 'sphere' | 'triangle';
+
+export interface AppState {
+  e: Vec3;
+  d: Vec3;
+  center: Vec3;
+  radius: number;
+  a: Vec3;
+  b: Vec3;
+  c: Vec3;
+  sphereMethod: SphereMethod;
+  triangleMethod: TriangleMethod;
+  precision: Precision;
+  view: View;
+  /** Significant digits shown (3 to 17). */
+  digits: number;
+  /** Grid snapping for drags and nudges: 0 (off), 0.1 or 0.5. */
+  snap: number;
+  cullBackfaces: boolean;
+  /** Step mode (the slides issue); 0 shows everything. */
+  step: number;
+  embed: boolean;
+}
+
+/** The ray hits the sphere twice and the triangle inside: the opening scene. */
+export function defaultState(): AppState {
+  return {
+    e: { x: -4, y: 1, z: 3 },
+    d: { x: 2, y: -0.5, z: -1 },
+    center: { x: 0, y: 0, z: 0 },
+    radius: 1.5,
+    a: { x: 2, y: -1.5, z: -2.5 },
+    b: { x: 4.5, y: -1.5, z: -2.5 },
+    c: { x: 3, y: 1.5, z: -4 },
+    sphereMethod: 'stable',
+    triangleMethod: 'watertight',
+    precision: 'float64',
+    view: 'both',
+    digits: 6,
+    snap: 0,
+    cullBackfaces: false,
+    step: 0,
+    embed: false,
+  };
+}
+
+/** The point handles, by state key, with their labels. */
+export const POINT_KEYS = ['e', 'd', 'center', 'a', 'b', 'c'] as const;
+export type PointKey = (typeof POINT_KEYS)[number];
+
+/** Copies every field of `from` into `to`, keeping `to`'s vector objects (no allocation). */
+export function assignState(to: AppState, from: AppState): void {
+  for (const k of POINT_KEYS) {
+    to[k].x = from[k].x;
+    to[k].y = from[k].y;
+    to[k].z = from[k].z;
+  }
+  to.radius = from.radius;
+  to.sphereMethod = from.sphereMethod;
+  to.triangleMethod = from.triangleMethod;
+  to.precision = from.precision;
+  to.view = from.view;
+  to.digits = from.digits;
+  to.snap = from.snap;
+  to.cullBackfaces = from.cullBackfaces;
+  to.step = from.step;
+  to.embed = from.embed;
+}
