@@ -1,12 +1,266 @@
-// Placeholder wiring: the explainer page arrives with the page issue. It
-// already traces the default scene with the math module, so the build
-// exercises the real import graph.
-import { traceSphere } from './math';
+// Wiring: state → math → scene + panels. One plain state object is the
+// single source of truth; handles, inputs and presets write to it and call
+// schedule(); one requestAnimationFrame then retraces with the chosen methods
+// (and `exact`, for the live error readout), updates the scene and the panels
+// from the traces, and renders. Nothing here computes geometry.
 
-const trace = traceSphere(
-  { origin: { x: 0, y: 0, z: 5 }, direction: { x: 0, y: 0, z: -1 } },
-  { center: { x: 0, y: 0, z: 0 }, radius: 1 },
+import './style.css';
+import {
+  computeSlips,
+  createSlips,
+  createSphereTrace,
+  createTriangleTrace,
+  traceSphere,
+  traceTriangle,
+  type Ray,
+  type Sphere,
+  type Triangle,
+} from './math';
+import { Controls } from './panels/controls';
+import { h, setText } from './panels/dom';
+import { SlipsPanel } from './panels/slipsPanel';
+import { sphereCase, SpherePanel } from './panels/spherePanel';
+import { triangleCase, TrianglePanel } from './panels/trianglePanel';
+import { parseHash } from './state/hash';
+import type { AppState } from './state/state';
+import type { HandleKey, Handles } from './scene/handles';
+import type { SceneView } from './scene/view';
+
+const { state, notices } = parseHash(location.hash);
+
+// The traces, created once and refilled every frame.
+const ray: Ray = { origin: state.e, direction: state.d };
+const sphere: Sphere = { center: state.center, radius: state.radius };
+const triangle: Triangle = { a: state.a, b: state.b, c: state.c };
+const sphereTrace = createSphereTrace();
+const sphereExact = createSphereTrace();
+const triTrace = createTriangleTrace();
+const triCramer = createTriangleTrace();
+const triExact = createTriangleTrace();
+const slips = createSlips();
+
+function retrace(s: AppState): void {
+  sphere.radius = s.radius;
+  traceSphere(ray, sphere, { method: s.sphereMethod, precision: s.precision }, sphereTrace);
+  traceSphere(ray, sphere, { method: 'exact' }, sphereExact);
+  const cull = s.cullBackfaces;
+  traceTriangle(ray, triangle, { method: s.triangleMethod, precision: s.precision, cullBackfaces: cull }, triTrace);
+  traceTriangle(ray, triangle, { method: 'cramer', cullBackfaces: cull }, triCramer);
+  traceTriangle(ray, triangle, { method: 'exact', cullBackfaces: cull }, triExact);
+  computeSlips(ray, sphere, triangle, sphereTrace, triCramer, 0, slips);
+}
+
+// ---- the page ---------------------------------------------------------------
+
+const app = document.getElementById('app')!;
+const noticeEl = h('div', { class: 'notices', role: 'status' });
+const live = h('div', { class: 'sr-only', 'aria-live': 'polite' });
+const viewEl = h('div', { class: 'view', id: 'view' });
+const viewMsg = h('p', { class: 'view-msg hidden' });
+const spherePanel = new SpherePanel();
+const trianglePanel = new TrianglePanel();
+const slipsPanel = new SlipsPanel();
+let scene: SceneView | null = null;
+let handles: Handles | null = null;
+let focusedHandle: string | null = null;
+
+const controls = new Controls(state, {
+  onChange: () => schedule(true),
+  onFocusHandle: (key) => {
+    focusedHandle = key;
+    if (handles) handles.hover = key as HandleKey | null;
+    schedule(false);
+  },
+});
+
+const themeBtn = h('button', { type: 'button', class: 'theme', 'aria-label': 'Theme' }, 'Theme: auto');
+const themes = ['auto', 'light', 'dark'] as const;
+let theme: (typeof themes)[number] = 'auto';
+const dark = window.matchMedia?.('(prefers-color-scheme: dark)');
+function applyTheme(): void {
+  const isDark = theme === 'dark' || (theme === 'auto' && dark?.matches === true);
+  document.documentElement.dataset.theme = isDark ? 'dark' : 'light';
+  setText(themeBtn, `Theme: ${theme}`);
+  scene?.setDark(isDark);
+  const cs = getComputedStyle(document.documentElement);
+  spherePanel.plot.fg = cs.getPropertyValue('--fg').trim() || '#222';
+  spherePanel.plot.muted = cs.getPropertyValue('--muted').trim() || '#888';
+  schedule(true);
+}
+themeBtn.addEventListener('click', () => {
+  theme = themes[(themes.indexOf(theme) + 1) % themes.length];
+  applyTheme();
+});
+dark?.addEventListener?.('change', applyTheme);
+
+app.append(
+  h(
+    'header',
+    { class: 'top' },
+    h('h1', {}, 'raylab'),
+    h(
+      'p',
+      { class: 'tagline' },
+      'A ray p(t) = e + t d meets a sphere and a triangle — drag e, d and the shapes; every number is live.',
+    ),
+    themeBtn,
+  ),
+  noticeEl,
+  live,
+  h(
+    'main',
+    { class: 'layout' },
+    h('div', { class: 'stage' }, viewEl, viewMsg, controls.presets),
+    h('div', { class: 'side' }, controls.toolbar, controls.values, spherePanel.el, trianglePanel.el, slipsPanel.el),
+  ),
 );
-const p = document.createElement('p');
-p.textContent = `Default scene: the ray meets the unit sphere at t = ${trace.t}.`;
-document.getElementById('app')?.append(p);
+
+for (const n of notices) noticeEl.append(h('p', { class: 'notice' }, n));
+
+// ---- the frame --------------------------------------------------------------
+
+let frame = 0;
+let stateDirty = true;
+let lastCases = '';
+/** Milliseconds of script per frame that retraced (a ring, for the budget tests). */
+const frameMs = new Float64Array(8192);
+let frameCount = 0;
+
+function schedule(stateChanged: boolean): void {
+  stateDirty ||= stateChanged;
+  if (frame === 0) frame = requestAnimationFrame(tick);
+}
+
+function tick(): void {
+  frame = 0;
+  const t0 = performance.now();
+  const retraced = stateDirty;
+  if (stateDirty) {
+    stateDirty = false;
+    retrace(state);
+    scene?.update(state, { sphere: sphereTrace, triangle: triTrace });
+    spherePanel.update(state, sphereTrace, sphereExact);
+    trianglePanel.update(state, triTrace, triCramer, triExact);
+    slipsPanel.update(state, slips, sphereTrace, triCramer);
+    controls.sync();
+    document.body.dataset.view = state.view;
+    // Announce case changes, not every number.
+    const sc = sphereCase(sphereTrace),
+      tc = triangleCase(triTrace);
+    const cases = `${sc.id}/${tc.id}`;
+    if (cases !== lastCases) {
+      lastCases = cases;
+      setText(live, `Sphere: ${sc.text} Triangle: ${tc.text}`);
+    }
+  }
+  if (scene && handles) {
+    handles.update();
+    scene.render();
+  }
+  if (retraced) frameMs[frameCount++ % frameMs.length] = performance.now() - t0;
+}
+
+// ---- the 3D view (three.js loads with it) ----------------------------------
+
+async function startScene(): Promise<void> {
+  const [{ SceneView }, { Handles }] = await Promise.all([import('./scene/view'), import('./scene/handles')]);
+  try {
+    scene = new SceneView(viewEl);
+  } catch (err) {
+    viewMsg.classList.remove('hidden');
+    setText(
+      viewMsg,
+      `The 3D view needs WebGL, which this browser did not provide (${String((err as Error)?.message ?? err)}). The panels still work.`,
+    );
+    return;
+  }
+  const view = scene;
+  handles = new Handles(view, state, {
+    onMove: (key, p) => {
+      moveHandle(key, p.x, p.y, p.z);
+      schedule(true);
+    },
+    onDragStart: () => schedule(false),
+    onDragEnd: () => schedule(true),
+    onHover: () => schedule(false),
+  });
+  if (focusedHandle) handles.hover = focusedHandle as HandleKey;
+  view.controls.addEventListener('change', () => schedule(true));
+  const resize = () => {
+    const r = viewEl.getBoundingClientRect();
+    view.resize(Math.max(1, Math.floor(r.width)), Math.max(1, Math.floor(r.height)));
+    schedule(false);
+  };
+  new ResizeObserver(resize).observe(viewEl);
+  resize();
+  applyTheme();
+}
+
+/** A handle's new world position, written to the state. */
+function moveHandle(key: HandleKey, x: number, y: number, z: number): void {
+  switch (key) {
+    case 'e':
+      state.e.x = x;
+      state.e.y = y;
+      state.e.z = z;
+      break;
+    case 'dTip': {
+      // d = tip − e; never the zero vector.
+      const dx = x - state.e.x,
+        dy = y - state.e.y,
+        dz = z - state.e.z;
+      if (dx === 0 && dy === 0 && dz === 0) return;
+      state.d.x = dx;
+      state.d.y = dy;
+      state.d.z = dz;
+      break;
+    }
+    case 'center':
+      state.center.x = x;
+      state.center.y = y;
+      state.center.z = z;
+      break;
+    case 'radius': {
+      let R = Math.hypot(x - state.center.x, y - state.center.y, z - state.center.z);
+      if (state.snap > 0) R = Math.max(state.snap, Number((Math.round(R / state.snap) * state.snap).toFixed(10)));
+      if (R > 0) state.radius = R;
+      break;
+    }
+    default:
+      state[key].x = x;
+      state[key].y = y;
+      state[key].z = z;
+  }
+}
+
+// A small API for the browser tests and for lecturers at the console.
+declare global {
+  interface Window {
+    raylab: unknown;
+  }
+}
+window.raylab = {
+  state,
+  schedule,
+  traces: () => ({ sphereTrace, sphereExact, triTrace, triCramer, triExact }),
+  /** A handle's position in client (page) pixels, or null before the 3D view is up. */
+  handleScreen: (key: HandleKey) => {
+    if (!handles || !scene) return null;
+    const p = handles.screenPosition(key);
+    const r = scene.canvas.getBoundingClientRect();
+    const k = r.width / (scene.canvas.clientWidth || 1);
+    return { x: r.left + p.x * k, y: r.top + p.y * k };
+  },
+  frameTimes: () => Array.from(frameMs.subarray(0, Math.min(frameCount, frameMs.length))),
+  resetFrameTimes: () => {
+    frameCount = 0;
+  },
+  ready: false as boolean,
+};
+
+applyTheme();
+tick();
+startScene().then(() => {
+  (window.raylab as { ready: boolean }).ready = true;
+  schedule(true);
+});

@@ -28,16 +28,21 @@ export interface AppState {
   embed: boolean;
 }
 
-/** The ray hits the sphere twice and the triangle inside: the opening scene. */
+/**
+ * The opening scene: the ray enters and leaves the sphere (A = 5.25, B = −23,
+ * C = 23.75, B² − 4AC = 30.25 = 5.5², t = 5/3 and 19/7), then hits the
+ * triangle inside.
+ */
 export function defaultState(): AppState {
   return {
     e: { x: -4, y: 1, z: 3 },
     d: { x: 2, y: -0.5, z: -1 },
     center: { x: 0, y: 0, z: 0 },
     radius: 1.5,
-    a: { x: 2, y: -1.5, z: -2.5 },
-    b: { x: 4.5, y: -1.5, z: -2.5 },
-    c: { x: 3, y: 1.5, z: -4 },
+    // In the plane x = 4.5, facing the ray (d·n < 0); the ray crosses it at t = 4.25.
+    a: { x: 4.5, y: -2.5, z: -2.5 },
+    b: { x: 4.5, y: -2.5, z: 1 },
+    c: { x: 4.5, y: 1, z: -1 },
     sphereMethod: 'stable',
     triangleMethod: 'watertight',
     precision: 'float64',

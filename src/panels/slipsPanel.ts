@@ -1,0 +1,84 @@
+// "Common slips": each classic mistake, what it computes for the current ray,
+// and the right value beside it. The numbers come from math/slips.ts.
+
+import type { Slips, SphereTrace, TriangleTrace } from '../math';
+import type { AppState } from '../state/state';
+import { h, setText } from './dom';
+import { NumberSlot, VectorSlot } from './number';
+import { tex } from './tex';
+
+export class SlipsPanel {
+  readonly el: HTMLElement;
+  private readonly n: Record<string, NumberSlot> = {};
+  private readonly v: Record<string, VectorSlot> = {};
+  private readonly text: Record<string, HTMLElement> = {};
+
+  constructor() {
+    const n = (q: string) => (this.n[q] = new NumberSlot(q)).el;
+    const v = (q: string) => (this.v[q] = new VectorSlot(q)).el;
+    const t = (q: string) => (this.text[q] = h('span', { class: 'verdict', 'data-quantity': q }));
+    const item = (title: string, wrong: Node, right: (Node | string)[], why: string) =>
+      h(
+        'li',
+        { class: 'slip' },
+        h('p', { class: 'slip-title' }, title),
+        h('p', { class: 'slip-wrong' }, h('span', { class: 'tag bad' }, 'slip'), wrong),
+        h('p', { class: 'slip-right' }, h('span', { class: 'tag good' }, 'right'), ...right),
+        h('p', { class: 'slip-why' }, why),
+      );
+    this.el = h(
+      'section',
+      { class: 'panel', 'data-panel': 'slips', 'aria-labelledby': 'slips-title' },
+      h('h2', { id: 'slips-title' }, 'Common slips'),
+      h(
+        'ul',
+        { class: 'slips' },
+        item(
+          'The normal’s sign',
+          h('span', {}, tex('n = (c - p)/R'), ' = ', v('slipNormal')),
+          [tex('n = (p - c)/R'), ' = ', v('rightNormal')],
+          'The unit normal points outward, from the centre to the hit point.',
+        ),
+        item(
+          '−R² outside the root',
+          h('span', {}, tex('(d\\cdot f)^2 - (d\\cdot d)(f\\cdot f)'), ' = ', n('slipRootArg'), ', t = ', n('slipT')),
+          [tex('t = (-d\\cdot f - \\sqrt{\\cdots - R^2 \\cdots})/(d\\cdot d)'), ' = ', n('rightT')],
+          'By Cauchy–Schwarz the slipped root’s argument is never positive: the slip finds no hit.',
+        ),
+        item(
+          'Cramer’s t without its minus sign',
+          h('span', {}, tex('t = +[f(ak - jb) + \\dots]/M'), ' = ', n('slipTSign')),
+          [tex('t = -[\\dots]/M'), ' = ', n('rightTSign')],
+          'The slip puts a triangle in front of the ray behind it, and the other way round.',
+        ),
+        item(
+          'The inside test with α for γ',
+          h('span', {}, tex('\\beta \\ge 0,\\ \\alpha \\ge 0,\\ \\beta + \\alpha \\le 1'), ': ', t('slipInside')),
+          [tex('\\beta \\ge 0,\\ \\gamma \\ge 0,\\ \\beta + \\gamma \\le 1'), ': ', t('rightInside')],
+          'β + α ≤ 1 is γ ≥ 0 again; the test then never checks the edge opposite b fully.',
+        ),
+        item(
+          'M = 0 without a guard',
+          h('span', {}, 'unguarded transcription: ', t('slipUnguarded')),
+          ['guarded: ', t('rightGuarded')],
+          'Dividing by M = 0 gives ±∞ or NaN; every comparison with NaN is false, so a test written as “reject if β < 0 or …” lets it through as a hit.',
+        ),
+      ),
+    );
+  }
+
+  update(state: AppState, slips: Slips, sphere: SphereTrace, cramer: TriangleTrace): void {
+    const dg = state.digits;
+    this.v.slipNormal.set(slips.inwardNormal, dg);
+    this.v.rightNormal.set(sphere.normal, dg);
+    this.n.slipRootArg.set(slips.rootArgWithoutR2, dg);
+    this.n.slipT.set(slips.tWithoutR2, dg);
+    this.n.rightT.set(sphere.t, dg);
+    this.n.slipTSign.set(slips.tWrongSign, dg);
+    this.n.rightTSign.set(cramer.tPlane, dg);
+    setText(this.text.slipInside, slips.insideWithAlpha ? 'inside' : 'outside');
+    setText(this.text.rightInside, slips.insideRight ? 'inside' : 'outside');
+    setText(this.text.slipUnguarded, slips.unguardedHit ? 'hit' : 'miss');
+    setText(this.text.rightGuarded, cramer.hit ? 'hit' : 'miss');
+  }
+}

@@ -1,0 +1,156 @@
+// The ray–sphere derivation: each step typeset once, with its live numbers.
+// The case (miss / tangent / two hits / origin inside / sphere behind) is
+// named in words and the active step highlighted. Shows what traceSphere
+// returned; computes no geometry.
+
+import type { SphereTrace } from '../math';
+import { ulpDistance } from '../math';
+import type { AppState } from '../state/state';
+import { h, setText, toggleClass } from './dom';
+import { NumberSlot, VectorSlot } from './number';
+import { QuadraticPlot } from './plot';
+import { tex } from './tex';
+
+export type SphereCase = 'invalid' | 'miss' | 'tangent' | 'two-hits' | 'inside' | 'behind' | 'out-of-range';
+
+/** The case in words, from the trace. */
+export function sphereCase(t: SphereTrace): { id: SphereCase; text: string } {
+  if (t.invalid !== undefined) return { id: 'invalid', text: `Invalid input: ${t.invalid}.` };
+  if (!(t.discriminant >= 0)) return { id: 'miss', text: 'Miss: B² − 4AC < 0, so there is no real root.' };
+  if (t.discriminant === 0)
+    return t.hit
+      ? { id: 'tangent', text: 'Tangent: B² − 4AC = 0, one double root — the ray grazes the sphere.' }
+      : { id: 'behind', text: 'Tangent, but behind the origin (t < 0).' };
+  if (t.hit && t.originInside)
+    return { id: 'inside', text: 'Origin inside (C < 0): t₀ < 0 < t₁, so the hit is the exit point t₁.' };
+  if (t.hit) return { id: 'two-hits', text: 'Two hits: the ray enters at t₀ and leaves at t₁.' };
+  if (t.t1 < 0) return { id: 'behind', text: 'Sphere behind: both roots are negative.' };
+  return { id: 'out-of-range', text: 'Both roots lie outside [tMin, tMax].' };
+}
+
+interface Row {
+  el: HTMLElement;
+}
+
+function row(step: string, ...children: (Node | string)[]): HTMLElement {
+  return h('div', { class: 'row', 'data-step': step }, ...children);
+}
+
+export class SpherePanel {
+  readonly el: HTMLElement;
+  private readonly caseEl: HTMLElement;
+  private readonly s: Record<string, NumberSlot> = {};
+  private readonly v: Record<string, VectorSlot> = {};
+  private readonly rows: Record<string, Row> = {};
+  private readonly stableRow: HTMLElement;
+  private readonly errNote: HTMLElement;
+  readonly plot: QuadraticPlot;
+
+  constructor() {
+    const n = (q: string) => (this.s[q] = new NumberSlot(q)).el;
+    const vec = (q: string) => (this.v[q] = new VectorSlot(q)).el;
+    const eq = () => h('span', { class: 'eq' }, '=');
+    this.caseEl = h('p', { class: 'case', 'data-case': '' });
+    this.errNote = h('span', { class: 'err-note' });
+    this.plot = new QuadraticPlot();
+    const rows: [string, HTMLElement][] = [
+      ['ray', row('ray', tex('p(t) = e + t\\,d'), h('span', { class: 'vals' }, 'e = ', vec('e'), ', d = ', vec('d')))],
+      [
+        'implicit',
+        row(
+          'implicit',
+          tex('(p - c)\\cdot(p - c) - R^2 = 0'),
+          h('span', { class: 'vals' }, 'c = ', vec('center'), ', R = ', n('R')),
+        ),
+      ],
+      ['subst', row('subst', tex('(d\\cdot d)\\,t^2 + 2\\,d\\cdot(e - c)\\,t + (e - c)\\cdot(e - c) - R^2 = 0'))],
+      ['A', row('A', tex('A = d\\cdot d'), eq(), n('A'))],
+      ['B', row('B', tex('B = 2\\,d\\cdot(e - c)'), eq(), n('B'))],
+      ['C', row('C', tex('C = (e - c)\\cdot(e - c) - R^2'), eq(), n('C'))],
+      ['disc', row('disc', tex('\\Delta = B^2 - 4AC'), eq(), n('discriminant'))],
+    ];
+    this.stableRow = row(
+      'stable',
+      tex('\\Delta = 4A\\,(R - |l|)(R + |l|),\\ l = f - \\tfrac{d\\cdot f}{A}\\,d'),
+      h('span', { class: 'vals' }, '|l| = ', n('perpDistance')),
+    );
+    rows.push(
+      ['stable', this.stableRow],
+      [
+        'roots',
+        row(
+          'roots',
+          tex('t_{0,1} = \\dfrac{-B \\mp \\sqrt{\\Delta}}{2A}'),
+          h('span', { class: 'vals' }, 't₀ = ', n('t0'), ', t₁ = ', n('t1')),
+        ),
+      ],
+      [
+        't',
+        row(
+          't',
+          tex('t = \\min\\{t_i \\ge t_{\\min}\\}'),
+          eq(),
+          n('t'),
+          h('span', { class: 'err' }, ' error vs exact: ', n('tErrorUlps'), ' ulp', this.errNote),
+        ),
+      ],
+      ['point', row('point', tex('p = e + t\\,d'), eq(), vec('point'))],
+      ['normal', row('normal', tex('n = \\dfrac{p - c}{R}'), eq(), vec('normal'))],
+    );
+    for (const [k, el] of rows) this.rows[k] = { el };
+    this.el = h(
+      'section',
+      { class: 'panel', 'data-panel': 'sphere', 'aria-labelledby': 'sphere-title' },
+      h('h2', { id: 'sphere-title' }, 'Ray meets sphere'),
+      this.caseEl,
+      ...rows.map(([, el]) => el),
+      h(
+        'figure',
+        { class: 'plot' },
+        this.plot.canvas,
+        h('figcaption', {}, 'f(t) = At² + Bt + C; the roots are where it crosses 0; t ≥ 0 shaded.'),
+      ),
+    );
+  }
+
+  update(state: AppState, t: SphereTrace, exact: SphereTrace): void {
+    const dg = state.digits;
+    const s = this.s;
+    this.v.e.set(state.e, dg);
+    this.v.d.set(state.d, dg);
+    this.v.center.set(state.center, dg);
+    s.R.set(state.radius, dg);
+    s.A.set(t.A, dg);
+    s.B.set(t.B, dg);
+    s.C.set(t.C, dg);
+    s.discriminant.set(t.discriminant, dg);
+    s.perpDistance.set(t.perpDistance, dg);
+    s.t0.set(t.t0, dg);
+    s.t1.set(t.t1, dg);
+    s.t.set(t.t, dg);
+    const ulps = t.hit && exact.hit ? ulpDistance(t.t, exact.t) : NaN;
+    s.tErrorUlps.set(ulps, 3);
+    setText(
+      this.errNote,
+      t.hit !== exact.hit ? ` — the verdict differs from exact (${exact.hit ? 'exact hits' : 'exact misses'})` : '',
+    );
+    this.v.point.set(t.point, dg);
+    this.v.normal.set(t.normal, dg);
+    toggleClass(this.stableRow, 'hidden', t.method === 'textbook');
+
+    const c = sphereCase(t);
+    setText(this.caseEl, c.text);
+    this.caseEl.setAttribute('data-case', c.id);
+    const r = this.rows;
+    const miss = c.id === 'miss' || c.id === 'invalid';
+    toggleClass(r.disc.el, 'active', true);
+    toggleClass(r.disc.el, 'fail', miss);
+    toggleClass(r.roots.el, 'dim', miss);
+    toggleClass(r.t.el, 'active', t.hit);
+    toggleClass(r.t.el, 'dim', !t.hit);
+    toggleClass(r.point.el, 'dim', !t.hit);
+    toggleClass(r.normal.el, 'dim', !t.hit);
+    toggleClass(r.C.el, 'active', t.originInside);
+    this.plot.draw(t.A, t.B, t.C, t.t0, t.t1);
+  }
+}

@@ -1,0 +1,12 @@
+// Formulas are typeset once, with KaTeX, from fixed TeX strings in this
+// folder (never from user text); only the number slots beside them change.
+
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+import { h } from './dom';
+
+export function tex(src: string, display = false): HTMLSpanElement {
+  const el = h('span', { class: display ? 'tex tex-display' : 'tex' });
+  katex.render(src, el, { throwOnError: false, displayMode: display, output: 'htmlAndMathml' });
+  return el;
+}

@@ -1,0 +1,247 @@
+// Drag handles for e, the tip of d (at e + d), the sphere's centre, a radius
+// handle on its surface, and the triangle's vertices. Mouse, touch and pen
+// alike (pointer events). A handle moves on the plane through it facing the
+// camera; with Shift along the view direction; with X, Y or Z held down along
+// that axis. Handles only write to the state (through `onMove`); picking is
+// done in screen space against the handles' projected positions, so nothing
+// allocates per pointer move.
+
+import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector2, Vector3 } from 'three';
+import type { AppState } from '../state/state';
+import { COLORS, type SceneView } from './view';
+
+export type HandleKey = 'e' | 'dTip' | 'center' | 'radius' | 'a' | 'b' | 'c';
+export const HANDLE_KEYS: readonly HandleKey[] = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c'];
+export const HANDLE_NAMES: Record<HandleKey, string> = {
+  e: 'ray origin e',
+  dTip: 'tip of the direction d (at e + d)',
+  center: 'sphere centre c',
+  radius: 'sphere radius R',
+  a: 'triangle vertex a',
+  b: 'triangle vertex b',
+  c: 'triangle vertex c',
+};
+
+/** Pick radius in CSS pixels: a fingertip. */
+const PICK_PX = 18;
+/** Handle size in CSS pixels on screen. */
+const HANDLE_PX = 9;
+
+export interface HandleCallbacks {
+  /** A handle moved to `p` (world): write it to the state and schedule a frame. */
+  onMove(key: HandleKey, p: Vector3): void;
+  onDragStart(key: HandleKey): void;
+  onDragEnd(key: HandleKey): void;
+  /** The hovered handle changed (repaint its size). */
+  onHover(): void;
+}
+
+const scratch = { x: 0, y: 0 };
+
+export class Handles {
+  readonly meshes: Record<HandleKey, Mesh>;
+  private dragging: HandleKey | null = null;
+  private pointerId = -1;
+  private readonly start = new Vector3();
+  private readonly pos = new Vector3();
+  private readonly plane = new Plane();
+  private readonly ray = new Raycaster();
+  private readonly ndc = new Vector2();
+  private readonly forward = new Vector3();
+  private readonly axis = new Vector3();
+  private readonly w0 = new Vector3();
+  private startY = 0;
+  private readonly keys = new Set<string>();
+  private shift = false;
+  hover: HandleKey | null = null;
+
+  constructor(
+    private readonly view: SceneView,
+    private readonly state: AppState,
+    private readonly cb: HandleCallbacks,
+  ) {
+    const geo = new SphereGeometry(1, 16, 12);
+    const make = (color: number) => {
+      const m = new Mesh(geo, new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.9 }));
+      m.renderOrder = 10;
+      view.scene.add(m);
+      return m;
+    };
+    this.meshes = {
+      e: make(COLORS.handle),
+      dTip: make(COLORS.handle),
+      center: make(COLORS.sphere),
+      radius: make(COLORS.sphere),
+      a: make(COLORS.triangle),
+      b: make(COLORS.triangle),
+      c: make(COLORS.triangle),
+    };
+    const el = view.canvas;
+    // Capture phase: runs before OrbitControls' own listener on the canvas.
+    el.addEventListener('pointerdown', this.down, { capture: true });
+    el.addEventListener('pointermove', this.move);
+    el.addEventListener('pointerup', this.up);
+    el.addEventListener('pointercancel', this.up);
+    window.addEventListener('keydown', this.key);
+    window.addEventListener('keyup', this.key);
+    window.addEventListener('blur', () => this.keys.clear());
+  }
+
+  get active(): HandleKey | null {
+    return this.dragging;
+  }
+
+  /** World position of a handle from the state. */
+  position(key: HandleKey, out: Vector3): Vector3 {
+    const s = this.state;
+    switch (key) {
+      case 'e':
+        return out.set(s.e.x, s.e.y, s.e.z);
+      case 'dTip':
+        return out.set(s.e.x + s.d.x, s.e.y + s.d.y, s.e.z + s.d.z);
+      case 'center':
+        return out.set(s.center.x, s.center.y, s.center.z);
+      case 'radius':
+        return this.view.radiusHandle(s, out);
+      default:
+        return out.set(s[key].x, s[key].y, s[key].z);
+    }
+  }
+
+  /** Places and sizes the handle meshes (constant size on screen). */
+  update(): void {
+    const cam = this.view.camera;
+    const perPx = (2 * Math.tan((cam.fov * Math.PI) / 360)) / (this.view.canvas.clientHeight || 1);
+    for (const k of HANDLE_KEYS) {
+      const m = this.meshes[k];
+      this.position(k, m.position);
+      const vis = this.visible(k);
+      m.visible = vis;
+      const big = k === this.hover || k === this.dragging ? 1.5 : 1;
+      m.scale.setScalar(m.position.distanceTo(cam.position) * perPx * HANDLE_PX * big);
+    }
+  }
+
+  private visible(k: HandleKey): boolean {
+    const v = this.state.view;
+    if (k === 'center' || k === 'radius') return v !== 'triangle';
+    if (k === 'a' || k === 'b' || k === 'c') return v !== 'sphere';
+    return true;
+  }
+
+  /** The nearest visible handle within PICK_PX of a canvas point, or null. */
+  pick(x: number, y: number): HandleKey | null {
+    let best: HandleKey | null = null;
+    let bestD = PICK_PX;
+    for (const k of HANDLE_KEYS) {
+      if (!this.visible(k)) continue;
+      if (!this.view.toScreen(this.position(k, this.pos), scratch)) continue;
+      const dd = Math.hypot(scratch.x - x, scratch.y - y);
+      // Ties go to the later handle: the d tip and vertices sit on top of e's line.
+      if (dd <= bestD) {
+        bestD = dd;
+        best = k;
+      }
+    }
+    return best;
+  }
+
+  /** Screen position of a handle (for tests and for keyboard focus rings). */
+  screenPosition(key: HandleKey): { x: number; y: number } {
+    this.view.toScreen(this.position(key, this.pos), scratch);
+    return { x: scratch.x, y: scratch.y };
+  }
+
+  private local(ev: PointerEvent): [number, number] {
+    const r = this.view.canvas.getBoundingClientRect();
+    // CSS-scaled canvases (slides): map through the on-screen size.
+    const sx = this.view.canvas.clientWidth / (r.width || 1);
+    const sy = this.view.canvas.clientHeight / (r.height || 1);
+    return [(ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy];
+  }
+
+  private setRay(x: number, y: number): void {
+    const c = this.view.canvas;
+    this.ndc.set((x / c.clientWidth) * 2 - 1, 1 - (y / c.clientHeight) * 2);
+    this.ray.setFromCamera(this.ndc, this.view.camera);
+  }
+
+  private readonly down = (ev: PointerEvent) => {
+    if (ev.button !== 0 && ev.pointerType === 'mouse') return;
+    const [x, y] = this.local(ev);
+    const k = this.pick(x, y);
+    if (!k) return;
+    ev.preventDefault();
+    ev.stopImmediatePropagation(); // keep OrbitControls out of it
+    this.dragging = k;
+    this.pointerId = ev.pointerId;
+    this.view.canvas.setPointerCapture(ev.pointerId);
+    this.view.controls.enabled = false;
+    this.position(k, this.start);
+    this.view.camera.getWorldDirection(this.forward);
+    this.plane.setFromNormalAndCoplanarPoint(this.forward, this.start);
+    this.startY = y;
+    this.shift = ev.shiftKey;
+    this.cb.onDragStart(k);
+  };
+
+  private readonly move = (ev: PointerEvent) => {
+    const [x, y] = this.local(ev);
+    if (this.dragging === null) {
+      const k = this.pick(x, y);
+      if (k !== this.hover) {
+        this.hover = k;
+        this.view.canvas.style.cursor = k ? 'grab' : '';
+        this.cb.onHover();
+      }
+      return;
+    }
+    if (ev.pointerId !== this.pointerId) return;
+    this.setRay(x, y);
+    const p = this.pos;
+    const axisKey = this.keys.has('x') ? 0 : this.keys.has('y') ? 1 : this.keys.has('z') ? 2 : -1;
+    if (axisKey >= 0) {
+      // Closest point on the axis line through the start to the pointer's ray.
+      this.axis.set(axisKey === 0 ? 1 : 0, axisKey === 1 ? 1 : 0, axisKey === 2 ? 1 : 0);
+      const r = this.ray.ray;
+      this.w0.subVectors(this.start, r.origin);
+      const b = this.axis.dot(r.direction);
+      const dd = this.axis.dot(this.w0);
+      const e = r.direction.dot(this.w0);
+      const denom = 1 - b * b;
+      const s = denom > 1e-9 ? (b * e - dd) / denom : 0;
+      p.copy(this.start).addScaledVector(this.axis, s);
+    } else if (ev.shiftKey || this.shift) {
+      // Along the view direction: pixels dragged up move the handle away.
+      const cam = this.view.camera;
+      const dist = this.start.distanceTo(cam.position);
+      const worldPerPx = (2 * dist * Math.tan((cam.fov * Math.PI) / 360)) / (this.view.canvas.clientHeight || 1);
+      p.copy(this.start).addScaledVector(this.forward, (this.startY - y) * worldPerPx);
+    } else if (this.ray.ray.intersectPlane(this.plane, p) === null) {
+      return;
+    }
+    const snap = this.state.snap;
+    if (snap > 0 && this.dragging !== 'radius') {
+      p.set(Math.round(p.x / snap) * snap, Math.round(p.y / snap) * snap, Math.round(p.z / snap) * snap);
+      // Clean the binary noise of k·0.1 so typed and dragged values agree.
+      p.set(Number(p.x.toFixed(10)), Number(p.y.toFixed(10)), Number(p.z.toFixed(10)));
+    }
+    this.cb.onMove(this.dragging, p);
+  };
+
+  private readonly up = (ev: PointerEvent) => {
+    if (this.dragging === null || ev.pointerId !== this.pointerId) return;
+    const k = this.dragging;
+    this.dragging = null;
+    this.view.controls.enabled = true;
+    if (this.view.canvas.hasPointerCapture(ev.pointerId)) this.view.canvas.releasePointerCapture(ev.pointerId);
+    this.cb.onDragEnd(k);
+  };
+
+  private readonly key = (ev: KeyboardEvent) => {
+    const k = ev.key.toLowerCase();
+    if (k !== 'x' && k !== 'y' && k !== 'z') return;
+    if (ev.type === 'keydown') this.keys.add(k);
+    else this.keys.delete(k);
+  };
+}

@@ -1,0 +1,35 @@
+// What every data-quantity on the page must show for a state, computed in
+// node with the same math module the page uses.
+import { traceSphere, traceTriangle, ulpDistance, type SphereMethod, type TriangleMethod } from '../../src/math';
+import type { StateJSON } from './browser';
+
+export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>; triangle: Map<string, number> } {
+  const ray = { origin: s.e, direction: s.d };
+  const sph = { center: s.center, radius: s.radius };
+  const tri = { a: s.a, b: s.b, c: s.c };
+  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod });
+  const sx = traceSphere(ray, sph, { method: 'exact' });
+  const cull = s.cullBackfaces;
+  const tt = traceTriangle(ray, tri, { method: s.triangleMethod as TriangleMethod, cullBackfaces: cull });
+  const tc = traceTriangle(ray, tri, { method: 'cramer', cullBackfaces: cull });
+  const tx = traceTriangle(ray, tri, { method: 'exact', cullBackfaces: cull });
+  const sphere = new Map<string, number>();
+  const vec = (m: Map<string, number>, name: string, v: { x: number; y: number; z: number }) => {
+    m.set(`${name}.x`, v.x);
+    m.set(`${name}.y`, v.y);
+    m.set(`${name}.z`, v.z);
+  };
+  vec(sphere, 'e', s.e);
+  vec(sphere, 'd', s.d);
+  vec(sphere, 'center', s.center);
+  sphere.set('R', s.radius);
+  for (const k of ['A', 'B', 'C', 'discriminant', 'perpDistance', 't0', 't1', 't'] as const) sphere.set(k, st[k]);
+  sphere.set('tErrorUlps', st.hit && sx.hit ? ulpDistance(st.t, sx.t) : NaN);
+  vec(sphere, 'point', st.point);
+  vec(sphere, 'normal', st.normal);
+  const triangle = new Map<string, number>();
+  for (const k of ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const) triangle.set(k, tc[k]);
+  for (const k of ['beta', 'gamma', 'alpha', 'tPlane', 't'] as const) triangle.set(k, tt[k]);
+  triangle.set('tErrorUlps', tt.hit && tx.hit ? ulpDistance(tt.t, tx.t) : NaN);
+  return { sphere, triangle };
+}

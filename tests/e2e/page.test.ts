@@ -1,0 +1,188 @@
+// The explainer in a real browser: it loads clean, draws the scene, shows the
+// numbers the math module computes for any state, and answers drags, presets,
+// method switches, typed values and the keyboard.
+import { mkdirSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, inject, test } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { handleScreen, launch, openPage, pageState, quantities, settle } from './browser';
+import { expectedQuantities } from './expected';
+
+const base = inject('baseUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  mkdirSync('test-results', { recursive: true });
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+/** Every data-quantity of the sphere and triangle panels equals the node computation. */
+async function expectPanelsMatchMath(page: Page): Promise<number> {
+  const s = await pageState(page);
+  const want = expectedQuantities(s);
+  const got = await quantities(page);
+  let compared = 0;
+  for (const panel of ['sphere', 'triangle'] as const) {
+    const shown = got.filter(([p]) => p === panel);
+    const names = new Set(shown.map(([, q]) => q));
+    for (const q of want[panel].keys()) expect(names.has(q), `${panel} shows ${q}`).toBe(true);
+    for (const [, q, v] of shown) {
+      const w = want[panel].get(q);
+      expect(w, `${panel} ${q} is a known quantity`).not.toBeUndefined();
+      // data-value is String(x): +0 and −0 both read 0.
+      expect(v, `${panel} ${q} for ${JSON.stringify(s)}`).toBe(w! + 0);
+      compared++;
+    }
+  }
+  return compared;
+}
+
+describe('the page', () => {
+  test('loads without console errors and draws the sphere and the triangle', async () => {
+    const { page, log } = await openPage(browser, base);
+    const pts = await page.evaluate(() => {
+      const r = (window as unknown as { raylab: { handleScreen(k: string): { x: number; y: number } } }).raylab;
+      return ['center', 'radius', 'a', 'b', 'c'].map((k) => r.handleScreen(k));
+    });
+    const [c, R, a, b, cc] = pts;
+    const onSphere = { x: (c.x + R.x) / 2, y: (c.y + R.y) / 2 };
+    const onTriangle = { x: (a.x + b.x + cc.x) / 3, y: (a.y + b.y + cc.y) / 3 };
+    const alpha = await page.evaluate(
+      ([p, q]) => {
+        const gl = document.querySelector('#view canvas') as HTMLCanvasElement;
+        const cv = document.createElement('canvas');
+        cv.width = gl.width;
+        cv.height = gl.height;
+        const g = cv.getContext('2d')!;
+        g.drawImage(gl, 0, 0);
+        const k = gl.width / gl.clientWidth;
+        const r = gl.getBoundingClientRect();
+        const at = (x: number, y: number) => g.getImageData(Math.round(x * k), Math.round(y * k), 1, 1).data[3];
+        return { sphere: at(p.x - r.left, p.y - r.top), triangle: at(q.x - r.left, q.y - r.top), corner: at(3, 3) };
+      },
+      [onSphere, onTriangle],
+    );
+    expect(alpha.sphere, 'sphere pixels drawn').toBeGreaterThan(30);
+    expect(alpha.triangle, 'triangle pixels drawn').toBeGreaterThan(30);
+    expect(alpha.corner, 'empty sky is blank').toBe(0);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  test('a URL hash state shows exactly the numbers traceSphere/traceTriangle give', async () => {
+    const hash =
+      '#e=-3,0.5,2&d=1.5,-0.25,-0.75&center=0.5,0,-0.5&radius=1.25&a=3,-2,-2&b=3,-2,1&c=3,1.5,-1' +
+      '&sphereMethod=textbook&triangleMethod=cramer&digits=8';
+    const { page, log } = await openPage(browser, base + hash);
+    const s = await pageState(page);
+    expect(s.e).toEqual({ x: -3, y: 0.5, z: 2 });
+    expect(s.sphereMethod).toBe('textbook');
+    expect(await expectPanelsMatchMath(page)).toBeGreaterThanOrEqual(44);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  test('dragging e and the tip of d changes e and d; the panels follow the math', async () => {
+    const { page, log } = await openPage(browser, base);
+    const before = await pageState(page);
+    for (const key of ['e', 'dTip']) {
+      const p = await handleScreen(page, key);
+      await page.mouse.move(p.x, p.y);
+      await page.mouse.down();
+      for (let i = 1; i <= 10; i++) await page.mouse.move(p.x + 4 * i, p.y + 3 * i);
+      await page.mouse.up();
+      await settle(page);
+    }
+    const after = await pageState(page);
+    expect(after.e).not.toEqual(before.e);
+    // d moved too (the tip moved relative to the moved e)
+    expect(after.d).not.toEqual(before.d);
+    expect(after.center).toEqual(before.center);
+    await expectPanelsMatchMath(page);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  test('a preset, a method switch, a typed value and a keyboard nudge each change the page', async () => {
+    const { page, log } = await openPage(browser, base);
+    // preset: tangent, B² − 4AC = 0 exactly
+    await page.click('[data-preset="tangent"]');
+    await settle(page);
+    expect(await page.getAttribute('[data-panel="sphere"] [data-quantity="discriminant"]', 'data-value')).toBe('0');
+    expect(await page.textContent('[data-panel="sphere"] .case')).toMatch(/Tangent/);
+    await expectPanelsMatchMath(page);
+    // method switch: textbook has no perpendicular distance
+    await page.selectOption('#set-sphereMethod', 'textbook');
+    await settle(page);
+    expect((await pageState(page)).sphereMethod).toBe('textbook');
+    expect(await page.getAttribute('[data-panel="sphere"] [data-quantity="perpDistance"]', 'data-value')).toBe('NaN');
+    await expectPanelsMatchMath(page);
+    // typed value: e = (0.1, 0.2, 5) round-trips exactly
+    await page.click('[data-edit="e"]');
+    const fields = page.locator('.editor input');
+    await fields.nth(0).fill('0.1');
+    await fields.nth(1).fill('0.2');
+    await fields.nth(2).fill('5');
+    await fields.nth(2).press('Enter');
+    await settle(page);
+    expect((await pageState(page)).e).toEqual({ x: 0.1, y: 0.2, z: 5 });
+    expect(await page.getAttribute('[data-panel="sphere"] [data-quantity="e.x"]', 'data-value')).toBe('0.1');
+    await expectPanelsMatchMath(page);
+    // a bad typed value is refused with a message, and the last good value kept
+    await page.click('[data-edit="radius"]');
+    await fields.nth(0).fill('abc');
+    await fields.nth(0).press('Enter');
+    await settle(page);
+    expect(await page.textContent('.editor-msg')).toMatch(/Not set: R is not a finite number/);
+    expect((await pageState(page)).radius).toBe(1);
+    await fields.nth(0).fill('-2');
+    await fields.nth(0).press('Enter');
+    expect(await page.textContent('.editor-msg')).toMatch(/must be positive/);
+    await fields.nth(0).press('Escape');
+    // keyboard: Tab-reachable handle, arrows nudge by 0.1, Shift by 1
+    await page.focus('[data-handle="e"]');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowUp');
+    await settle(page);
+    expect((await pageState(page)).e).toEqual({ x: 0.2, y: 1.2, z: 5 });
+    await expectPanelsMatchMath(page);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  test('every preset shows the math module’s numbers', async () => {
+    const { page } = await openPage(browser, base);
+    const ids = await page.$$eval('[data-preset]', (els) => els.map((e) => e.getAttribute('data-preset')!));
+    expect(ids.length).toBeGreaterThanOrEqual(12);
+    for (const id of ids) {
+      await page.click(`[data-preset="${id}"]`);
+      await settle(page);
+      await expectPanelsMatchMath(page);
+    }
+    await page.close();
+  });
+
+  test.each([
+    [1280, 720, 'light'],
+    [1280, 720, 'dark'],
+    [800, 450, 'light'],
+    [800, 450, 'dark'],
+  ] as const)('renders at %d×%d (%s); screenshot saved', async (w, h, scheme) => {
+    const page0 = await browser.newPage({ viewport: { width: w, height: h } });
+    await page0.emulateMedia({ colorScheme: scheme });
+    await page0.goto(base);
+    await page0.waitForFunction(() => (window as unknown as { raylab?: { ready: boolean } }).raylab?.ready === true);
+    await settle(page0);
+    const box = await page0.locator('#view canvas').boundingBox();
+    expect(box!.width).toBeGreaterThan(w * 0.5);
+    // below 1000 px the panels fold under the canvas
+    const side = await page0.locator('.side').boundingBox();
+    if (w < 1000) expect(side!.y).toBeGreaterThan(box!.y + box!.height - 1);
+    else expect(side!.x).toBeGreaterThanOrEqual(box!.x + box!.width - 1);
+    expect(await page0.evaluate(() => document.documentElement.dataset.theme)).toBe(scheme);
+    await page0.screenshot({ path: `test-results/page-${w}x${h}-${scheme}.png` });
+    await page0.close();
+  });
+});
