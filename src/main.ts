@@ -14,7 +14,9 @@ import {
   traceTriangle,
   type Ray,
   type Sphere,
+  type SphereOptions,
   type Triangle,
+  type TriangleOptions,
 } from './math';
 import { Controls } from './panels/controls';
 import { h, setText } from './panels/dom';
@@ -39,14 +41,26 @@ const triCramer = createTriangleTrace();
 const triExact = createTriangleTrace();
 const slips = createSlips();
 
+// Options objects, refilled in place (no allocation per frame).
+const sphereOpts: SphereOptions = { method: 'stable', precision: 'float64' };
+const exactSphereOpts: SphereOptions = { method: 'exact' };
+const triOpts: TriangleOptions = { method: 'watertight', precision: 'float64', cullBackfaces: false };
+const cramerOpts: TriangleOptions = { method: 'cramer', cullBackfaces: false };
+const exactTriOpts: TriangleOptions = { method: 'exact', cullBackfaces: false };
+const traces = { sphere: sphereTrace, triangle: triTrace };
+
 function retrace(s: AppState): void {
   sphere.radius = s.radius;
-  traceSphere(ray, sphere, { method: s.sphereMethod, precision: s.precision }, sphereTrace);
-  traceSphere(ray, sphere, { method: 'exact' }, sphereExact);
-  const cull = s.cullBackfaces;
-  traceTriangle(ray, triangle, { method: s.triangleMethod, precision: s.precision, cullBackfaces: cull }, triTrace);
-  traceTriangle(ray, triangle, { method: 'cramer', cullBackfaces: cull }, triCramer);
-  traceTriangle(ray, triangle, { method: 'exact', cullBackfaces: cull }, triExact);
+  sphereOpts.method = s.sphereMethod;
+  sphereOpts.precision = s.precision;
+  traceSphere(ray, sphere, sphereOpts, sphereTrace);
+  traceSphere(ray, sphere, exactSphereOpts, sphereExact);
+  triOpts.method = s.triangleMethod;
+  triOpts.precision = s.precision;
+  triOpts.cullBackfaces = cramerOpts.cullBackfaces = exactTriOpts.cullBackfaces = s.cullBackfaces;
+  traceTriangle(ray, triangle, triOpts, triTrace);
+  traceTriangle(ray, triangle, cramerOpts, triCramer);
+  traceTriangle(ray, triangle, exactTriOpts, triExact);
   computeSlips(ray, sphere, triangle, sphereTrace, triCramer, 0, slips);
 }
 
@@ -117,6 +131,15 @@ app.append(
 
 for (const n of notices) noticeEl.append(h('p', { class: 'notice' }, n));
 
+// Every number's full value on hover or focus: the title is set when the
+// pointer arrives, so a drag does not rewrite dozens of attributes per frame.
+function fillTitle(ev: Event): void {
+  const el = (ev.target as Element | null)?.closest?.('[data-value]');
+  if (el) el.setAttribute('title', el.getAttribute('data-value') ?? '');
+}
+document.addEventListener('pointerover', fillTitle);
+document.addEventListener('focusin', fillTitle);
+
 // ---- the frame --------------------------------------------------------------
 
 let frame = 0;
@@ -138,7 +161,7 @@ function tick(): void {
   if (stateDirty) {
     stateDirty = false;
     retrace(state);
-    scene?.update(state, { sphere: sphereTrace, triangle: triTrace });
+    scene?.update(state, traces);
     spherePanel.update(state, sphereTrace, sphereExact);
     trianglePanel.update(state, triTrace, triCramer, triExact);
     slipsPanel.update(state, slips, sphereTrace, triCramer);
@@ -248,7 +271,7 @@ window.raylab = {
     if (!handles || !scene) return null;
     const p = handles.screenPosition(key);
     const r = scene.canvas.getBoundingClientRect();
-    const k = r.width / (scene.canvas.clientWidth || 1);
+    const k = r.width / scene.width;
     return { x: r.left + p.x * k, y: r.top + p.y * k };
   },
   frameTimes: () => Array.from(frameMs.subarray(0, Math.min(frameCount, frameMs.length))),
@@ -256,11 +279,18 @@ window.raylab = {
     frameCount = 0;
   },
   ready: false as boolean,
+  /** performance.now() when the first frame with the 3D view had rendered. */
+  readyAt: NaN,
 };
 
 applyTheme();
 tick();
 startScene().then(() => {
-  (window.raylab as { ready: boolean }).ready = true;
   schedule(true);
+  // Ready once the first full frame with the 3D view has run.
+  requestAnimationFrame(() => {
+    const api = window.raylab as { ready: boolean; readyAt: number };
+    api.readyAt = performance.now();
+    api.ready = true;
+  });
 });

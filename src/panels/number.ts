@@ -25,7 +25,7 @@ export class NumberSlot {
     setText(this.el, formatNumber(x, digits));
     const full = fullValue(x);
     setAttr(this.el, 'data-value', full);
-    setAttr(this.el, 'title', full);
+    // The hover title is filled in from data-value when the pointer arrives (main.ts).
   }
 }
 

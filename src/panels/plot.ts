@@ -88,8 +88,8 @@ export class QuadraticPlot {
     g.strokeStyle = '#0072b2';
     g.lineWidth = 2;
     g.beginPath();
-    for (let i = 0; i <= 120; i++) {
-      const t = lo + ((hi - lo) * i) / 120;
+    for (let i = 0; i <= 64; i++) {
+      const t = lo + ((hi - lo) * i) / 64;
       if (i === 0) g.moveTo(this.X(t), this.Y(this.f(t)));
       else g.lineTo(this.X(t), this.Y(this.f(t)));
     }

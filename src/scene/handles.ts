@@ -111,7 +111,7 @@ export class Handles {
   /** Places and sizes the handle meshes (constant size on screen). */
   update(): void {
     const cam = this.view.camera;
-    const perPx = (2 * Math.tan((cam.fov * Math.PI) / 360)) / (this.view.canvas.clientHeight || 1);
+    const perPx = (2 * Math.tan((cam.fov * Math.PI) / 360)) / this.view.height;
     for (const k of HANDLE_KEYS) {
       const m = this.meshes[k];
       this.position(k, m.position);
@@ -155,14 +155,13 @@ export class Handles {
   private local(ev: PointerEvent): [number, number] {
     const r = this.view.canvas.getBoundingClientRect();
     // CSS-scaled canvases (slides): map through the on-screen size.
-    const sx = this.view.canvas.clientWidth / (r.width || 1);
-    const sy = this.view.canvas.clientHeight / (r.height || 1);
+    const sx = this.view.width / (r.width || 1);
+    const sy = this.view.height / (r.height || 1);
     return [(ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy];
   }
 
   private setRay(x: number, y: number): void {
-    const c = this.view.canvas;
-    this.ndc.set((x / c.clientWidth) * 2 - 1, 1 - (y / c.clientHeight) * 2);
+    this.ndc.set((x / this.view.width) * 2 - 1, 1 - (y / this.view.height) * 2);
     this.ray.setFromCamera(this.ndc, this.view.camera);
   }
 
@@ -215,7 +214,7 @@ export class Handles {
       // Along the view direction: pixels dragged up move the handle away.
       const cam = this.view.camera;
       const dist = this.start.distanceTo(cam.position);
-      const worldPerPx = (2 * dist * Math.tan((cam.fov * Math.PI) / 360)) / (this.view.canvas.clientHeight || 1);
+      const worldPerPx = (2 * dist * Math.tan((cam.fov * Math.PI) / 360)) / this.view.height;
       p.copy(this.start).addScaledVector(this.forward, (this.startY - y) * worldPerPx);
     } else if (this.ray.ray.intersectPlane(this.plane, p) === null) {
       return;

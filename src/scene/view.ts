@@ -137,6 +137,9 @@ export class SceneView {
   private readonly rayBackMaterial: LineDashedMaterial;
   private readonly grid: GridHelper;
   private dark = false;
+  /** The canvas's CSS size, kept by resize(): reading clientWidth would force a layout. */
+  width = 1;
+  height = 1;
 
   constructor(container: HTMLElement) {
     this.renderer = new WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
@@ -247,6 +250,8 @@ export class SceneView {
   }
 
   resize(width: number, height: number): void {
+    this.width = width;
+    this.height = height;
     this.renderer.setSize(width, height, false);
     this.canvas.style.width = `${width}px`;
     this.canvas.style.height = `${height}px`;
@@ -387,8 +392,8 @@ export class SceneView {
   /** Screen position (CSS px, relative to the canvas) of a world point; false when behind the camera. */
   toScreen(p: Vector3, out: { x: number; y: number }): boolean {
     tmpA.copy(p).project(this.camera);
-    const w = this.canvas.clientWidth,
-      h = this.canvas.clientHeight;
+    const w = this.width,
+      h = this.height;
     out.x = ((tmpA.x + 1) / 2) * w;
     out.y = ((1 - tmpA.y) / 2) * h;
     return tmpA.z < 1 && tmpA.z > -1;
