@@ -14,7 +14,7 @@ type Setting =
   | {
       key: keyof AppState;
       label: string;
-      kind: 'select';
+      kind: 'select' | 'segmented';
       options: { value: string; label: string; disabled?: string }[];
     }
   | { key: keyof AppState; label: string; kind: 'number'; min: number; max: number; step: number }
@@ -62,8 +62,8 @@ export const SETTINGS: Setting[] = [
   { key: 'digits', label: 'Digits', kind: 'number', min: 3, max: 17, step: 1 },
   {
     key: 'snap',
-    label: 'Snap',
-    kind: 'select',
+    label: 'Snap to grid',
+    kind: 'segmented',
     options: [
       { value: '0', label: 'off' },
       { value: '0.1', label: '0.1' },
@@ -201,9 +201,33 @@ export class Controls {
     );
   }
 
+  private readonly segments = new Map<keyof AppState, HTMLButtonElement[]>();
+
   private setting(s: Setting): HTMLElement {
     const id = `set-${String(s.key)}`;
     let input: HTMLInputElement | HTMLSelectElement;
+    if (s.kind === 'segmented') {
+      // One click per choice (snapping must be one click away for a lecturer).
+      const buttons = s.options.map((o) => {
+        const b = h(
+          'button',
+          { type: 'button', 'data-value': undefined, 'data-option': o.value, 'aria-pressed': 'false' },
+          o.label,
+        );
+        b.addEventListener('click', () => {
+          (this.state as unknown as Record<string, unknown>)[s.key] = s.key === 'snap' ? Number(o.value) : o.value;
+          this.cb.onChange(true);
+        });
+        return b;
+      });
+      this.segments.set(s.key, buttons);
+      return h(
+        'div',
+        { class: 'setting segmented', id, role: 'group', 'aria-label': s.label },
+        h('span', {}, s.label),
+        h('span', { class: 'seg' }, ...buttons),
+      );
+    }
     if (s.kind === 'select') {
       input = h('select', { id });
       for (const o of s.options)
@@ -241,6 +265,10 @@ export class Controls {
 
   /** Shows the state in the controls (no events fired). */
   sync(): void {
+    for (const [key, buttons] of this.segments) {
+      const v = String(this.state[key]);
+      for (const b of buttons) b.setAttribute('aria-pressed', String(b.getAttribute('data-option') === v));
+    }
     for (const [key, input] of this.inputs) {
       const v = this.state[key];
       if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = Boolean(v);

@@ -41,21 +41,36 @@ export class SlipsPanel {
         ),
         item(
           '−R² outside the root',
-          h('span', {}, tex('(d\\cdot f)^2 - (d\\cdot d)(f\\cdot f)'), ' = ', n('slipRootArg'), ', t = ', n('slipT')),
-          [tex('t = (-d\\cdot f - \\sqrt{\\cdots - R^2 \\cdots})/(d\\cdot d)'), ' = ', n('rightT')],
+          h(
+            'span',
+            {},
+            tex(
+              't = \\big(-d\\cdot f - (\\sqrt{(d\\cdot f)^2 - (d\\cdot d)(f\\cdot f)} - R^2)\\big)/(d\\cdot d)',
+              true,
+            ),
+            'root’s argument = ',
+            n('slipRootArg'),
+            ', t = ',
+            n('slipT'),
+          ),
+          [
+            tex('t = \\big(-d\\cdot f - \\sqrt{(d\\cdot f)^2 - (d\\cdot d)(f\\cdot f - R^2)}\\big)/(d\\cdot d)'),
+            ' = ',
+            n('rightT'),
+          ],
           'By Cauchy–Schwarz the slipped root’s argument is never positive: the slip finds no hit.',
         ),
         item(
           'Cramer’s t without its minus sign',
           h('span', {}, tex('t = +[f(ak - jb) + \\dots]/M'), ' = ', n('slipTSign')),
           [tex('t = -[\\dots]/M'), ' = ', n('rightTSign')],
-          'The slip puts a triangle in front of the ray behind it, and the other way round.',
+          'The slip puts a triangle that is in front of the ray behind it, and the other way round.',
         ),
         item(
           'The inside test with α for γ',
           h('span', {}, tex('\\beta \\ge 0,\\ \\alpha \\ge 0,\\ \\beta + \\alpha \\le 1'), ': ', t('slipInside')),
           [tex('\\beta \\ge 0,\\ \\gamma \\ge 0,\\ \\beta + \\gamma \\le 1'), ': ', t('rightInside')],
-          'β + α ≤ 1 is γ ≥ 0 again; the test then never checks the edge opposite b fully.',
+          'Harmless, as it happens: with α = 1 − β − γ, β + α ≤ 1 says γ ≥ 0, so the same three edges are tested (only the rounding at an edge differs). Swapping which vertex α belongs to is what breaks it.',
         ),
         item(
           'M = 0 without a guard',

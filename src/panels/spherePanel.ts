@@ -72,7 +72,7 @@ export class SpherePanel {
     this.stableRow = row(
       'stable',
       tex('\\Delta = 4A\\,(R - |l|)(R + |l|),\\ l = f - \\tfrac{d\\cdot f}{A}\\,d'),
-      h('span', { class: 'vals' }, '|l| = ', n('perpDistance')),
+      h('span', { class: 'vals' }, tex('|l|'), ' = ', n('perpDistance')),
     );
     rows.push(
       ['stable', this.stableRow],
