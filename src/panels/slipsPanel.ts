@@ -54,8 +54,8 @@ export class SlipsPanel {
             n('slipT'),
           ),
           [
-            tex('t = \\big(-d\\cdot f - \\sqrt{(d\\cdot f)^2 - (d\\cdot d)(f\\cdot f - R^2)}\\big)/(d\\cdot d)'),
-            ' = ',
+            tex('t = \\big(-d\\cdot f - \\sqrt{(d\\cdot f)^2 - (d\\cdot d)(f\\cdot f - R^2)}\\big)/(d\\cdot d)', true),
+            't = ',
             n('rightT'),
           ],
           'By Cauchy–Schwarz the slipped root’s argument is never positive: the slip finds no hit.',
