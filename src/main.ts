@@ -80,6 +80,7 @@ let focusedHandle: string | null = null;
 
 const controls = new Controls(state, {
   onChange: () => schedule(true),
+  onPreset: () => scene?.frame(state),
   onFocusHandle: (key) => {
     focusedHandle = key;
     if (handles) handles.hover = key as HandleKey | null;
@@ -209,11 +210,15 @@ async function startScene(): Promise<void> {
   });
   if (focusedHandle) handles.hover = focusedHandle as HandleKey;
   view.controls.addEventListener('change', () => schedule(true));
+  let framed = false;
   const resize = () => {
     const r = viewEl.getBoundingClientRect();
     view.resize(Math.max(1, Math.floor(r.width)), Math.max(1, Math.floor(r.height)));
-    schedule(false);
+    // Frame the scene once the view has its size (until the user moves the camera).
+    if (!framed) view.frame(state);
+    schedule(true);
   };
+  view.controls.addEventListener('start', () => (framed = true));
   new ResizeObserver(resize).observe(viewEl);
   resize();
   applyTheme();

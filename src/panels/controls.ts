@@ -78,6 +78,8 @@ export interface ControlCallbacks {
   onChange(final: boolean): void;
   /** A keyboard handle was focused or blurred (to highlight it in the scene). */
   onFocusHandle(key: string | null): void;
+  /** A preset was applied (the view may reframe). */
+  onPreset(): void;
 }
 
 type EditKey = PointKey | 'radius';
@@ -126,6 +128,7 @@ export class Controls {
       const b = h('button', { type: 'button', 'data-preset': p.id, title: p.note }, p.label);
       b.addEventListener('click', () => {
         applyPreset(this.state, p);
+        this.cb.onPreset();
         this.cb.onChange(true);
       });
       this.presets.append(b);

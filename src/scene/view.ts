@@ -260,6 +260,51 @@ export class SceneView {
     this.camera.updateProjectionMatrix();
   }
 
+  /**
+   * Points the camera at the scene — e, e + d, the sphere and the triangle —
+   * from a fixed three-quarter direction, at the distance where their bounding
+   * sphere fits the view both ways.
+   */
+  frame(state: AppState): void {
+    let x0 = Infinity,
+      y0 = Infinity,
+      z0 = Infinity,
+      x1 = -Infinity,
+      y1 = -Infinity,
+      z1 = -Infinity;
+    const add = (x: number, y: number, z: number, r: number) => {
+      if (!Number.isFinite(x + y + z + r)) return;
+      x0 = Math.min(x0, x - r);
+      y0 = Math.min(y0, y - r);
+      z0 = Math.min(z0, z - r);
+      x1 = Math.max(x1, x + r);
+      y1 = Math.max(y1, y + r);
+      z1 = Math.max(z1, z + r);
+    };
+    const { e, d, center, a, b, c } = state;
+    add(e.x, e.y, e.z, 0);
+    add(e.x + d.x, e.y + d.y, e.z + d.z, 0);
+    if (state.view !== 'triangle') add(center.x, center.y, center.z, state.radius);
+    if (state.view !== 'sphere') {
+      add(a.x, a.y, a.z, 0);
+      add(b.x, b.y, b.z, 0);
+      add(c.x, c.y, c.z, 0);
+    }
+    if (x0 === Infinity) return;
+    const target = tmpA.set((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2);
+    const radius = Math.max(1.5, 0.5 * Math.hypot(x1 - x0, y1 - y0, z1 - z0));
+    const vfov = (this.camera.fov * Math.PI) / 180;
+    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * this.camera.aspect);
+    const dist = (1.1 * radius) / Math.sin(Math.min(vfov, hfov) / 2);
+    this.controls.target.copy(target);
+    this.camera.position.copy(target).addScaledVector(tmpB.set(0.12, 0.45, 0.88).normalize(), dist);
+    this.camera.near = Math.max(0.01, dist / 200);
+    this.camera.far = dist * 20;
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.grid.position.y = Math.floor(y0) - 0.5;
+  }
+
   /** Where the radius handle sits: on the sphere, towards the camera's right. */
   radiusHandle(state: AppState, out: Vector3): Vector3 {
     out.setFromMatrixColumn(this.camera.matrixWorld, 0).normalize();

@@ -39,9 +39,9 @@ export function defaultState(): AppState {
     d: { x: 2, y: -0.5, z: -1 },
     center: { x: 0, y: 0, z: 0 },
     radius: 1.5,
-    // In the plane x = 4.5, facing the ray (d·n < 0); the ray crosses it at t = 4.25.
-    a: { x: 4.5, y: -2.5, z: -2.5 },
-    b: { x: 4.5, y: -2.5, z: 1 },
+    // Facing the ray (d·n = −22.5 < 0); it is hit at t = 4.2 with β = 0.2, γ = 0.4, α = 0.4.
+    a: { x: 3.5, y: -2.5, z: -2 },
+    b: { x: 6, y: -2.5, z: 0 },
     c: { x: 4.5, y: 1, z: -1 },
     sphereMethod: 'stable',
     triangleMethod: 'watertight',
