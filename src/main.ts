@@ -279,6 +279,7 @@ window.raylab = {
     const k = r.width / scene.width;
     return { x: r.left + p.x * k, y: r.top + p.y * k };
   },
+  camera: () => (scene ? scene.camera.position.toArray() : null),
   frameTimes: () => Array.from(frameMs.subarray(0, Math.min(frameCount, frameMs.length))),
   resetFrameTimes: () => {
     frameCount = 0;

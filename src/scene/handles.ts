@@ -48,6 +48,7 @@ export class Handles {
   private readonly ray = new Raycaster();
   private readonly ndc = new Vector2();
   private readonly forward = new Vector3();
+  private readonly sight = new Vector3();
   private readonly axis = new Vector3();
   private readonly w0 = new Vector3();
   private startY = 0;
@@ -179,6 +180,8 @@ export class Handles {
     this.position(k, this.start);
     this.view.camera.getWorldDirection(this.forward);
     this.plane.setFromNormalAndCoplanarPoint(this.forward, this.start);
+    // Shift-drags move along the line of sight through the handle, so it stays under the pointer.
+    this.sight.subVectors(this.start, this.view.camera.position).normalize();
     this.startY = y;
     this.shift = ev.shiftKey;
     this.cb.onDragStart(k);
@@ -211,11 +214,11 @@ export class Handles {
       const s = denom > 1e-9 ? (b * e - dd) / denom : 0;
       p.copy(this.start).addScaledVector(this.axis, s);
     } else if (ev.shiftKey || this.shift) {
-      // Along the view direction: pixels dragged up move the handle away.
+      // Along the view direction (the line of sight): pixels dragged up move it away.
       const cam = this.view.camera;
       const dist = this.start.distanceTo(cam.position);
       const worldPerPx = (2 * dist * Math.tan((cam.fov * Math.PI) / 360)) / this.view.height;
-      p.copy(this.start).addScaledVector(this.forward, (this.startY - y) * worldPerPx);
+      p.copy(this.start).addScaledVector(this.sight, (this.startY - y) * worldPerPx);
     } else if (this.ray.ray.intersectPlane(this.plane, p) === null) {
       return;
     }

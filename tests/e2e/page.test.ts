@@ -105,6 +105,43 @@ describe('the page', () => {
     await page.close();
   });
 
+  test('X held constrains a drag to the x axis; Shift moves along the view; the camera stays put', async () => {
+    const { page, log } = await openPage(browser, base);
+    const camera = () => page.evaluate(() => (window as unknown as { raylab: { camera(): number[] } }).raylab.camera());
+    const cam0 = await camera();
+    const before = await pageState(page);
+    let p = await handleScreen(page, 'center');
+    await page.keyboard.down('x');
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) await page.mouse.move(p.x + 6 * i, p.y - 4 * i);
+    await page.mouse.up();
+    await page.keyboard.up('x');
+    await settle(page);
+    const mid = await pageState(page);
+    expect(mid.center.x).not.toBe(before.center.x);
+    expect(mid.center.y).toBe(before.center.y);
+    expect(mid.center.z).toBe(before.center.z);
+    // Shift: along the camera's view direction, so the handle stays under the pointer's start
+    p = await handleScreen(page, 'a');
+    await page.keyboard.down('Shift');
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) await page.mouse.move(p.x, p.y - 5 * i);
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+    await settle(page);
+    const after = await pageState(page);
+    expect(after.a).not.toEqual(mid.a);
+    const q = await handleScreen(page, 'a');
+    expect(Math.hypot(q.x - p.x, q.y - p.y)).toBeLessThan(2);
+    // orbiting was off while the handles were dragged
+    expect(await camera()).toEqual(cam0);
+    await expectPanelsMatchMath(page);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
   test('a preset, a method switch, a typed value and a keyboard nudge each change the page', async () => {
     const { page, log } = await openPage(browser, base);
     // preset: tangent, B² − 4AC = 0 exactly
