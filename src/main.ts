@@ -23,8 +23,10 @@ import { h, setText } from './panels/dom';
 import { SlipsPanel } from './panels/slipsPanel';
 import { sphereCase, SpherePanel } from './panels/spherePanel';
 import { triangleCase, TrianglePanel } from './panels/trianglePanel';
-import { parseHash } from './state/hash';
-import type { AppState } from './state/state';
+import { copyText, KeyStrip, StepBar, valuesAsLatex } from './panels/share';
+import { parseHash, toHash } from './state/hash';
+import { assignState, type AppState } from './state/state';
+import { STEPS } from './state/steps';
 import type { HandleKey, Handles } from './scene/handles';
 import type { SceneView } from './scene/view';
 
@@ -79,7 +81,10 @@ let handles: Handles | null = null;
 let focusedHandle: string | null = null;
 
 const controls = new Controls(state, {
-  onChange: () => schedule(true),
+  onChange: (final) => {
+    schedule(true);
+    if (final) writeHash();
+  },
   onPreset: () => scene?.frame(state),
   onFocusHandle: (key) => {
     focusedHandle = key;
@@ -108,6 +113,55 @@ themeBtn.addEventListener('click', () => {
 });
 dark?.addEventListener?.('change', applyTheme);
 
+const stepBar = new StepBar(state, () => {
+  schedule(true);
+  writeHash();
+});
+const strip = new KeyStrip();
+const status = h('span', { class: 'share-status', role: 'status' });
+const button = (label: string, title: string, onClick: () => void) => {
+  const b = h('button', { type: 'button', title }, label);
+  b.addEventListener('click', onClick);
+  return b;
+};
+const flash = (text: string) => {
+  setText(status, text);
+  setTimeout(() => setText(status, ''), 2500);
+};
+const lectureBtn = button('Lecture type', 'Large type and high contrast for a projector', () => {
+  state.lecture = !state.lecture;
+  schedule(true);
+  writeHash();
+});
+const shareBar = h(
+  'div',
+  { class: 'share', role: 'group', 'aria-label': 'Share and export' },
+  button('Step mode', 'Reveal the derivation one step at a time (→ and ←)', () => {
+    state.step = state.step > 0 ? 0 : 1;
+    schedule(true);
+    writeHash();
+  }),
+  lectureBtn,
+  button('Copy link', 'Copy a link to exactly this scene', async () => {
+    writeHash();
+    flash((await copyText(location.href)) ? 'Link copied.' : 'Copy failed: the link is in the address bar.');
+  }),
+  button('Copy LaTeX', 'Copy the current values as a LaTeX aligned block', async () => {
+    flash((await copyText(valuesAsLatex(state, sphereTrace, triTrace))) ? 'LaTeX copied.' : 'Copy failed.');
+  }),
+  button('Save PNG', 'The figure at twice its size, for slides', async () => {
+    if (!scene) return flash('No 3D view to save.');
+    const bg = getComputedStyle(document.documentElement).getPropertyValue('--bg').trim() || '#ffffff';
+    const blob = await scene.snapshot(2, bg);
+    if (!blob) return flash('Saving the PNG failed.');
+    const a = h('a', { href: URL.createObjectURL(blob), download: 'raylab.png' });
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    flash('PNG saved.');
+  }),
+  status,
+);
+
 app.append(
   h(
     'header',
@@ -118,6 +172,7 @@ app.append(
       { class: 'tagline' },
       'A ray p(t) = e + t d meets a sphere and a triangle — drag e, d and the shapes; every number is live.',
     ),
+    shareBar,
     themeBtn,
   ),
   noticeEl,
@@ -125,10 +180,53 @@ app.append(
   h(
     'main',
     { class: 'layout' },
-    h('div', { class: 'stage' }, viewEl, viewMsg, controls.presets),
-    h('div', { class: 'side' }, controls.toolbar, controls.values, spherePanel.el, trianglePanel.el, slipsPanel.el),
+    h('div', { class: 'stage' }, viewEl, viewMsg, stepBar.el, controls.presets),
+    h(
+      'div',
+      { class: 'side' },
+      strip.el,
+      controls.toolbar,
+      controls.values,
+      spherePanel.el,
+      trianglePanel.el,
+      slipsPanel.el,
+    ),
   ),
 );
+
+// ---- the URL: written when a drag or edit ends, read on load and on hashchange
+
+let writtenHash = '';
+function writeHash(): void {
+  const hash = toHash(state);
+  if (hash === writtenHash) return;
+  writtenHash = hash;
+  history.replaceState(null, '', hash);
+}
+window.addEventListener('hashchange', () => {
+  if (location.hash === writtenHash) return;
+  const parsed = parseHash(location.hash);
+  assignState(state, parsed.state);
+  noticeEl.replaceChildren(...parsed.notices.map((n) => h('p', { class: 'notice' }, n)));
+  scene?.frame(state);
+  schedule(true);
+});
+
+// ---- step mode keys: → / PageDown forward, ← / PageUp back (clickers send these)
+
+window.addEventListener('keydown', (ev) => {
+  if (state.step <= 0 || ev.defaultPrevented || ev.altKey || ev.ctrlKey || ev.metaKey) return;
+  const t = ev.target as HTMLElement | null;
+  if (t && (t.closest('input, select, textarea, [data-handle]') || t.isContentEditable)) return;
+  const forward = ev.key === 'ArrowRight' || ev.key === 'PageDown' || ev.key === ' ';
+  const back = ev.key === 'ArrowLeft' || ev.key === 'PageUp';
+  if (!forward && !back) return;
+  ev.preventDefault();
+  if (stepBar.go(forward ? 1 : -1)) {
+    schedule(true);
+    writeHash();
+  }
+});
 
 for (const n of notices) noticeEl.append(h('p', { class: 'notice' }, n));
 
@@ -167,7 +265,17 @@ function tick(): void {
     trianglePanel.update(state, triTrace, triCramer, triExact);
     slipsPanel.update(state, slips, sphereTrace, triCramer);
     controls.sync();
+    stepBar.sync();
+    strip.update(state, sphereTrace, triTrace);
+    spherePanel.applyStep(state.step);
+    trianglePanel.applyStep(state.step);
     document.body.dataset.view = state.view;
+    const root = document.documentElement;
+    root.dataset.stepPanel = state.step > 0 ? STEPS[state.step - 1].panel : '';
+    root.classList.toggle('embed', state.embed);
+    root.classList.toggle('lecture', state.lecture && !state.embed);
+    root.classList.toggle('stepping', state.step > 0);
+    lectureBtn.setAttribute('aria-pressed', String(state.lecture));
     // Announce case changes, not every number.
     const sc = sphereCase(sphereTrace),
       tc = triangleCase(triTrace);
@@ -185,6 +293,8 @@ function tick(): void {
 }
 
 // ---- the 3D view (three.js loads with it) ----------------------------------
+
+let embedScale = 1;
 
 async function startScene(): Promise<void> {
   const [{ SceneView }, { Handles }] = await Promise.all([import('./scene/view'), import('./scene/handles')]);
@@ -205,7 +315,10 @@ async function startScene(): Promise<void> {
       schedule(true);
     },
     onDragStart: () => schedule(false),
-    onDragEnd: () => schedule(true),
+    onDragEnd: () => {
+      schedule(true);
+      writeHash();
+    },
     onHover: () => schedule(false),
   });
   if (focusedHandle) handles.hover = focusedHandle as HandleKey;
@@ -213,13 +326,42 @@ async function startScene(): Promise<void> {
   let framed = false;
   const resize = () => {
     const r = viewEl.getBoundingClientRect();
-    view.resize(Math.max(1, Math.floor(r.width)), Math.max(1, Math.floor(r.height)));
+    // CSS px as laid out (offsetWidth ignores transforms) against px on screen (the rect includes them).
+    const cssW = viewEl.offsetWidth || r.width;
+    const onScreen = r.width / (cssW || 1);
+    view.resize(
+      Math.max(1, Math.floor(cssW)),
+      Math.max(1, Math.floor(viewEl.offsetHeight || r.height)),
+      (window.devicePixelRatio || 1) * onScreen * embedScale,
+    );
     // Frame the scene once the view has its size (until the user moves the camera).
     if (!framed) view.frame(state);
     schedule(true);
   };
   view.controls.addEventListener('start', () => (framed = true));
   new ResizeObserver(resize).observe(viewEl);
+  // A slide deck that scales its iframes tells us by how much, so the canvas
+  // is drawn at its on-screen resolution: postMessage({ raylab: 'scale', scale }).
+  window.addEventListener('message', (ev) => {
+    const m = ev.data as { raylab?: string; scale?: number } | null;
+    if (m && m.raylab === 'scale' && typeof m.scale === 'number' && m.scale > 0 && m.scale < 10) {
+      embedScale = m.scale;
+      resize();
+    }
+  });
+  // Device-pixel-ratio changes (zoom, moving to another screen) resize the buffer.
+  const watchRatio = () => {
+    const mq = window.matchMedia?.(`(resolution: ${window.devicePixelRatio}dppx)`);
+    mq?.addEventListener?.(
+      'change',
+      () => {
+        resize();
+        watchRatio();
+      },
+      { once: true },
+    );
+  };
+  watchRatio();
   resize();
   applyTheme();
 }

@@ -6,6 +6,7 @@
 import type { SphereTrace } from '../math';
 import { ulpDistance } from '../math';
 import type { AppState } from '../state/state';
+import { visibleRows } from '../state/steps';
 import { h, setText, toggleClass } from './dom';
 import { NumberSlot, VectorSlot } from './number';
 import { QuadraticPlot } from './plot';
@@ -50,7 +51,7 @@ export class SpherePanel {
     const n = (q: string) => (this.s[q] = new NumberSlot(q)).el;
     const vec = (q: string) => (this.v[q] = new VectorSlot(q)).el;
     const eq = () => h('span', { class: 'eq' }, '=');
-    this.caseEl = h('p', { class: 'case', 'data-case': '' });
+    this.caseEl = h('p', { class: 'case', 'data-case': '', 'data-step': 'disc' });
     this.errNote = h('span', { class: 'err-note' });
     this.plot = new QuadraticPlot();
     const rows: [string, HTMLElement][] = [
@@ -106,11 +107,18 @@ export class SpherePanel {
       ...rows.map(([, el]) => el),
       h(
         'figure',
-        { class: 'plot' },
+        { class: 'plot', 'data-step': 'plot' },
         this.plot.canvas,
         h('figcaption', {}, 'f(t) = At² + Bt + C; the roots are where it crosses 0; t ≥ 0 shaded.'),
       ),
     );
+  }
+
+  /** Step mode: only the rows revealed by step n (0 shows all). */
+  applyStep(n: number): void {
+    const rows = visibleRows('sphere', n);
+    for (const el of this.el.querySelectorAll('[data-step]'))
+      toggleClass(el, 'step-hidden', rows !== null && !rows.has(el.getAttribute('data-step')!));
   }
 
   update(state: AppState, t: SphereTrace, exact: SphereTrace): void {

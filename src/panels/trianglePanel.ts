@@ -6,6 +6,7 @@
 import type { TriangleTrace } from '../math';
 import { ulpDistance } from '../math';
 import type { AppState } from '../state/state';
+import { visibleRows } from '../state/steps';
 import { h, setText, toggleClass } from './dom';
 import { NumberSlot } from './number';
 import { tex } from './tex';
@@ -59,12 +60,17 @@ export class TrianglePanel {
       this.checks[key] = { el, mark, status };
       return el;
     };
-    this.caseEl = h('p', { class: 'case', 'data-case': '' });
+    this.caseEl = h('p', { class: 'case', 'data-case': '', 'data-step': 'checks' });
     this.errNote = h('span', { class: 'err-note' });
     this.methodNote = h('span', { class: 'method-note' });
     const matrix = h(
       'div',
-      { class: 'matrix', role: 'group', 'aria-label': "The linear system with Shirley's entries" },
+      {
+        class: 'matrix',
+        'data-step': 'matrix',
+        role: 'group',
+        'aria-label': "The linear system with Shirley's entries",
+      },
       h(
         'div',
         { class: 'm3' },
@@ -117,10 +123,10 @@ export class TrianglePanel {
         n('tPlane'),
       ),
       h('div', { class: 'row', 'data-step': 'alpha' }, tex('\\alpha = 1 - \\beta - \\gamma'), eq(), n('alpha')),
-      h('p', { class: 'method-line' }, this.methodNote),
+      h('p', { class: 'method-line', 'data-step': 'alpha' }, this.methodNote),
       h(
         'ul',
-        { class: 'checks', 'aria-label': 'Inside test' },
+        { class: 'checks', 'data-step': 'checks', 'aria-label': 'Inside test' },
         check('beta', '\\beta \\ge 0'),
         check('gamma', '\\gamma \\ge 0'),
         check('sum', '\\beta + \\gamma \\le 1'),
@@ -136,6 +142,13 @@ export class TrianglePanel {
         h('span', { class: 'err' }, ' error vs exact: ', n('tErrorUlps'), ' ulp', this.errNote),
       ),
     );
+  }
+
+  /** Step mode: only the rows revealed by step n (0 shows all). */
+  applyStep(n: number): void {
+    const rows = visibleRows('triangle', n);
+    for (const el of this.el.querySelectorAll('[data-step]'))
+      toggleClass(el, 'step-hidden', rows !== null && !rows.has(el.getAttribute('data-step')!));
   }
 
   update(state: AppState, t: TriangleTrace, cramer: TriangleTrace, exact: TriangleTrace): void {

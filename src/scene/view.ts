@@ -137,6 +137,7 @@ export class SceneView {
   private readonly rayBackMaterial: LineDashedMaterial;
   private readonly grid: GridHelper;
   private dark = false;
+  private normalsShown = true;
   /** The canvas's CSS size, kept by resize(): reading clientWidth would force a layout. */
   width = 1;
   height = 1;
@@ -249,9 +250,15 @@ export class SceneView {
     return this.dark;
   }
 
-  resize(width: number, height: number): void {
+  /**
+   * The canvas's CSS size and its device pixels per CSS pixel — the window's
+   * ratio times any CSS scaling of the page (slides), so a scaled embed is
+   * drawn at its on-screen resolution, not blurred.
+   */
+  resize(width: number, height: number, pixelRatio = window.devicePixelRatio || 1): void {
     this.width = width;
     this.height = height;
+    this.renderer.setPixelRatio(Math.min(Math.max(pixelRatio, 0.5), 3));
     this.renderer.setSize(width, height, false);
     this.canvas.style.width = `${width}px`;
     this.canvas.style.height = `${height}px`;
@@ -369,10 +376,17 @@ export class SceneView {
     }
 
     // Hit marks: the sphere's two roots (entry, exit), then the triangle's hit.
+    // In step mode the hits appear with the step that finds them.
+    const step = state.step;
+    const sphereRoots = step === 0 || step >= 6;
+    const triangleHit = step === 0 || step >= 10;
+    this.normalsShown = step === 0 || step >= 7;
     const st = traces.sphere;
-    this.mark(0, showSphere && Number.isFinite(st.t0), st.t0, 't₀', state, 'sphere');
-    this.mark(1, showSphere && Number.isFinite(st.t1) && st.t1 !== st.t0, st.t1, 't₁', state, 'sphere');
-    this.mark(2, showTriangle && tr.hit, tr.t, 't', state, 'triangle');
+    this.mark(0, sphereRoots && showSphere && Number.isFinite(st.t0), st.t0, 't₀', state, 'sphere');
+    this.mark(1, sphereRoots && showSphere && Number.isFinite(st.t1) && st.t1 !== st.t0, st.t1, 't₁', state, 'sphere');
+    this.normalsShown = step === 0 || step >= 10;
+    this.mark(2, triangleHit && showTriangle && tr.hit, tr.t, 't', state, 'triangle');
+    for (const m of this.subTris) m.visible &&= triangleHit;
 
     // Labels at the points.
     const L = this.pointLabels;
@@ -390,7 +404,8 @@ export class SceneView {
   private mark(i: number, show: boolean, t: number, name: string, state: AppState, kind: 'sphere' | 'triangle') {
     const m = this.hitMarks[i];
     const n = this.normals[i];
-    m.visible = n.visible = show;
+    m.visible = show;
+    n.visible = show && this.normalsShown;
     this.hitLabels[i].visible = show;
     if (!show) return;
     rayPoint(tmpP, state.e, state.d, t);
@@ -427,6 +442,41 @@ export class SceneView {
     this.nTmp.y = ny / l;
     this.nTmp.z = nz / l;
     return this.nTmp;
+  }
+
+  /**
+   * The figure as a PNG at `scale`× its CSS size (2× for slides), with the
+   * labels drawn in; the live canvas is restored afterwards.
+   */
+  snapshot(scale = 2, background = '#ffffff'): Promise<Blob | null> {
+    const ratio = this.renderer.getPixelRatio();
+    this.renderer.setPixelRatio(scale);
+    this.renderer.setSize(this.width, this.height, false);
+    this.render();
+    const out = document.createElement('canvas');
+    out.width = Math.round(this.width * scale);
+    out.height = Math.round(this.height * scale);
+    const g = out.getContext('2d');
+    if (g) {
+      g.fillStyle = background;
+      g.fillRect(0, 0, out.width, out.height);
+      g.drawImage(this.canvas, 0, 0, out.width, out.height);
+      const base = this.labels.domElement.getBoundingClientRect();
+      const k = (scale * this.width) / (base.width || this.width);
+      for (const el of this.labels.domElement.querySelectorAll<HTMLElement>('.label')) {
+        if (el.style.display === 'none' || !el.textContent) continue;
+        const r = el.getBoundingClientRect();
+        const cs = getComputedStyle(el);
+        g.font = `${cs.fontWeight} ${parseFloat(cs.fontSize) * k}px ${cs.fontFamily}`;
+        g.fillStyle = cs.color;
+        g.textBaseline = 'top';
+        g.fillText(el.textContent, (r.left - base.left) * k, (r.top - base.top) * k);
+      }
+    }
+    this.renderer.setPixelRatio(ratio);
+    this.renderer.setSize(this.width, this.height, false);
+    this.render();
+    return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
   }
 
   render(): void {

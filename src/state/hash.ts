@@ -6,6 +6,7 @@
 
 import { SPHERE_METHODS, TRIANGLE_METHODS, type Precision, type SphereMethod, type TriangleMethod } from '../math';
 import { defaultState, POINT_KEYS, type AppState, type View } from './state';
+import { STEPS } from './steps';
 
 /** Longest value read from the hash (longer ones are refused, not parsed). */
 const MAX_VALUE_LENGTH = 200;
@@ -99,10 +100,14 @@ export function parseHash(hash: string, base: AppState = defaultState()): Parsed
       else bad('0 or 1');
     } else if (key === 'step') {
       const n = parseNumber(raw);
-      if (n === undefined || !Number.isInteger(n) || n < 0 || n > 20) bad('a step number from 0 to 20');
+      if (n === undefined || !Number.isInteger(n) || n < 0 || n > STEPS.length)
+        bad(`a step number from 0 to ${STEPS.length}`);
       else state.step = n;
     } else if (key === 'embed') {
       if (raw === '1' || raw === '0') state.embed = raw === '1';
+      else bad('0 or 1');
+    } else if (key === 'lecture') {
+      if (raw === '1' || raw === '0') state.lecture = raw === '1';
       else bad('0 or 1');
     } else {
       notices.push(`The link's key ${quote(key)} is not one raylab knows; it is ignored.`);
@@ -132,5 +137,6 @@ export function toHash(s: AppState): string {
   if (s.cullBackfaces) parts.push('cull=1');
   if (s.step) parts.push(`step=${s.step}`);
   if (s.embed) parts.push('embed=1');
+  if (s.lecture) parts.push('lecture=1');
   return '#' + parts.join('&');
 }

@@ -26,6 +26,8 @@ export interface AppState {
   /** Step mode (the slides issue); 0 shows everything. */
   step: number;
   embed: boolean;
+  /** Lecture theme: large type and high contrast. */
+  lecture: boolean;
 }
 
 /**
@@ -52,6 +54,7 @@ export function defaultState(): AppState {
     cullBackfaces: false,
     step: 0,
     embed: false,
+    lecture: false,
   };
 }
 
@@ -76,4 +79,5 @@ export function assignState(to: AppState, from: AppState): void {
   to.cullBackfaces = from.cullBackfaces;
   to.step = from.step;
   to.embed = from.embed;
+  to.lecture = from.lecture;
 }
