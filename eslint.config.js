@@ -2,7 +2,7 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 
 export default tseslint.config(
-  { ignores: ['dist/', 'dist-lib/', 'node_modules/', 'test-results/', 'bench-results/', 'coverage/'] },
+  { ignores: ['dist/', 'dist-lib/', 'dist-single/', 'node_modules/', 'test-results/', 'bench-results/', 'coverage/'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

@@ -1,10 +1,16 @@
 import { defineConfig } from 'vitest/config';
+import { katexWoff2Only } from './build/plugins.ts';
 
+// The page (index.html) and the example deck (deck.html) for `vite build`;
+// the single-file offline versions come from vite.single.config.ts.
 export default defineConfig({
   base: './',
+  plugins: [katexWoff2Only()],
   build: {
     target: 'es2022',
     sourcemap: true,
+    chunkSizeWarningLimit: 700,
+    rolldownOptions: { input: { main: 'index.html', deck: 'deck.html' } },
   },
   test: {
     include: ['tests/**/*.test.ts'],

@@ -93,7 +93,11 @@ const controls = new Controls(state, {
   },
 });
 
-const themeBtn = h('button', { type: 'button', class: 'theme', 'aria-label': 'Theme' }, 'Theme: auto');
+const themeBtn = h(
+  'button',
+  { type: 'button', class: 'theme', title: 'Light, dark, or as the system says' },
+  'Theme: auto',
+);
 const themes = ['auto', 'light', 'dark'] as const;
 let theme: (typeof themes)[number] = 'auto';
 const dark = window.matchMedia?.('(prefers-color-scheme: dark)');

@@ -166,7 +166,7 @@ export class Controls {
 
     const list = h('div', { class: 'value-list' });
     for (const { key, label } of EDITS) {
-      const b = h('button', { type: 'button', class: 'value', 'data-edit': key, 'aria-label': `Edit ${label}` });
+      const b = h('button', { type: 'button', class: 'value', 'data-edit': key, title: `Type a new ${label}` });
       b.addEventListener('click', () => this.openEditor(key, label));
       this.valueButtons.set(key, b);
       list.append(b);

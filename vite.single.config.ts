@@ -1,0 +1,21 @@
+import { defineConfig } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+import { katexWoff2Only } from './build/plugins.ts';
+
+// Offline single files: `vite build --config vite.single.config.ts` writes
+// dist-single/index.html (the page) and, with RAYLAB_ENTRY=deck, deck.html —
+// scripts, styles and fonts inlined, so each opens from file:// with no network.
+const entry = process.env.RAYLAB_ENTRY === 'deck' ? 'deck.html' : 'index.html';
+
+export default defineConfig({
+  base: './',
+  plugins: [katexWoff2Only(), viteSingleFile({ removeViteModuleLoader: true })],
+  build: {
+    target: 'es2022',
+    outDir: 'dist-single',
+    emptyOutDir: entry === 'index.html',
+    assetsInlineLimit: 100_000_000,
+    chunkSizeWarningLimit: 2000,
+    rolldownOptions: { input: entry },
+  },
+});
