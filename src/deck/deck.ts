@@ -6,7 +6,16 @@ import 'reveal.js/reveal.css';
 import 'reveal.js/theme/white.css';
 import './deck.css';
 
-const deck = new Reveal({ hash: true, width: 1280, height: 720, margin: 0.04, embedded: false });
+const still = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches === true;
+const deck = new Reveal({
+  hash: true,
+  width: 1280,
+  height: 720,
+  margin: 0.04,
+  embedded: false,
+  transition: still ? 'none' : 'slide',
+  backgroundTransition: still ? 'none' : 'fade',
+});
 
 function frames(): HTMLIFrameElement[] {
   return Array.from(document.querySelectorAll<HTMLIFrameElement>('.reveal iframe'));

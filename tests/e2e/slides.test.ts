@@ -221,7 +221,12 @@ describe('offline', () => {
   });
 
   test('the example deck works offline; arrows drive the deck until the reader clicks into a frame', async () => {
-    const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 }, offline: true });
+    // reduced motion: the deck then switches slides without a transition
+    const ctx = await browser.newContext({
+      viewport: { width: 1280, height: 720 },
+      offline: true,
+      reducedMotion: 'reduce',
+    });
     const page = await ctx.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
