@@ -247,6 +247,8 @@ document.addEventListener('focusin', fillTitle);
 
 let frame = 0;
 let stateDirty = true;
+let lastRatio = window.devicePixelRatio;
+let resizeView: (() => void) | null = null;
 let lastCases = '';
 /** Milliseconds of script per frame that retraced (a ring, for the budget tests). */
 const frameMs = new Float64Array(8192);
@@ -290,6 +292,11 @@ function tick(): void {
     }
   }
   if (scene && handles) {
+    // A device-pixel-ratio change (zoom, another screen, emulation) resizes the buffer.
+    if (window.devicePixelRatio !== lastRatio) {
+      lastRatio = window.devicePixelRatio;
+      resizeView?.();
+    }
     handles.update();
     scene.render();
   }
@@ -313,6 +320,20 @@ async function startScene(): Promise<void> {
     return;
   }
   const view = scene;
+  // WebGL context loss (a GPU reset, too many contexts): three.js stops
+  // drawing until the browser restores the context; the panels stay live.
+  view.canvas.addEventListener('webglcontextlost', (ev) => {
+    ev.preventDefault();
+    viewMsg.classList.remove('hidden');
+    setText(
+      viewMsg,
+      'The 3D view lost its WebGL context; it comes back when the browser restores it. The numbers stay live.',
+    );
+  });
+  view.canvas.addEventListener('webglcontextrestored', () => {
+    viewMsg.classList.add('hidden');
+    schedule(true);
+  });
   handles = new Handles(view, state, {
     onMove: (key, p) => {
       moveHandle(key, p.x, p.y, p.z);
@@ -343,6 +364,12 @@ async function startScene(): Promise<void> {
     schedule(true);
   };
   view.controls.addEventListener('start', () => (framed = true));
+  resizeView = resize;
+  // Some ratio changes fire no event at all (emulation, some zoom paths): a
+  // once-a-second look at devicePixelRatio catches them (tick resizes).
+  setInterval(() => {
+    if (window.devicePixelRatio !== lastRatio) schedule(false);
+  }, 1000);
   new ResizeObserver(resize).observe(viewEl);
   // A slide deck that scales its iframes tells us by how much, so the canvas
   // is drawn at its on-screen resolution: postMessage({ raylab: 'scale', scale }).
@@ -426,6 +453,15 @@ window.raylab = {
     return { x: r.left + p.x * k, y: r.top + p.y * k };
   },
   camera: () => (scene ? scene.camera.position.toArray() : null),
+  /** three.js's resource counts (constant over a session: objects are created once). */
+  renderInfo: () =>
+    scene
+      ? {
+          geometries: scene.renderer.info.memory.geometries,
+          textures: scene.renderer.info.memory.textures,
+          programs: scene.renderer.info.programs?.length ?? 0,
+        }
+      : null,
   frameTimes: () => Array.from(frameMs.subarray(0, Math.min(frameCount, frameMs.length))),
   resetFrameTimes: () => {
     frameCount = 0;

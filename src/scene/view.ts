@@ -100,6 +100,20 @@ function setTriangle(mesh: Mesh, p: Vec3, q: Vec3, r: Vec3): void {
   mesh.geometry.computeVertexNormals();
 }
 
+/** Is WebGL rendered in software here (SwiftShader, llvmpipe)? Probed once on a throwaway canvas. */
+function softwareWebGL(): boolean {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+  } catch {
+    return false;
+  }
+}
+
 /** A sub-triangle's tint grows with its barycentric weight. */
 function tint(m: Mesh, w: number): void {
   (m.material as MeshBasicMaterial).opacity = 0.1 + 0.6 * Math.min(1, Math.abs(w));
@@ -143,7 +157,16 @@ export class SceneView {
   height = 1;
 
   constructor(container: HTMLElement) {
-    this.renderer = new WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+    // Multisampling is free on a GPU but costs a software rasteriser most of
+    // a frame (measured in headless Chromium's SwiftShader: 47 ms per pointer
+    // move with it, 34 without, and 50 ms long tasks only with it), so it is
+    // off where WebGL is software-rendered; ?aa=1 or ?aa=0 overrides.
+    const aa = new URLSearchParams(location.search).get('aa');
+    this.renderer = new WebGLRenderer({
+      antialias: aa === '1' || (aa !== '0' && !softwareWebGL()),
+      alpha: true,
+      preserveDrawingBuffer: true,
+    });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.canvas = this.renderer.domElement;
     this.canvas.setAttribute('aria-label', 'Three-dimensional view of the ray, the sphere and the triangle');

@@ -1,0 +1,55 @@
+// Fuzzing the ray–triangle methods: see fuzz-shared.ts for what is checked.
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { createTriangleTrace, traceTriangle, type TriangleMethod } from '../../src/math';
+import { anyVec, checkTriangleShape, range, RUNS, u } from './fuzz-shared';
+import { toRay, toTriangle, triangleCase } from './generators';
+import { show } from './helpers';
+
+describe('fuzz: triangles', () => {
+  test.each(['cramer', 'moller-trumbore', 'watertight', 'exact'] as const)(
+    `%s: ${RUNS} random inputs`,
+    (method: TriangleMethod) => {
+      const out = createTriangleTrace(),
+        ex = createTriangleTrace();
+      let decided = 0;
+      fc.assert(
+        fc.property(
+          fc.oneof(
+            { weight: 9, arbitrary: fc.tuple(anyVec, anyVec, anyVec, anyVec, anyVec, fc.constant(false)) },
+            {
+              weight: 1,
+              arbitrary: triangleCase.map(
+                (k) => [k.e, k.d, k.a, k.b, k.c, true] as [number[], number[], number[], number[], number[], boolean],
+              ),
+            },
+          ),
+          range,
+          fc.boolean(),
+          ([e, d, a, b, c, ordinary], [lo, hi], cull) => {
+            const msg = show({ method, e, d, a, b, c, lo, hi, cull });
+            const ray = toRay(e as never, d as never),
+              tri = toTriangle(a as never, b as never, c as never);
+            const t = traceTriangle(ray, tri, { method, tMin: lo, tMax: hi, cullBackfaces: cull }, out);
+            checkTriangleShape(t, lo ?? 0, hi ?? Infinity, msg);
+            // The stated bound (the ordinary scene): the verdict matches exact when
+            // min(α, β, γ) is further than 256·2⁻⁵³ from 0 and t is clear of the range ends.
+            if (ordinary && method !== 'exact' && lo === undefined && hi === undefined) {
+              const x = traceTriangle(ray, tri, { method: 'exact', cullBackfaces: cull }, ex);
+              if (
+                Math.min(Math.abs(x.alpha), Math.abs(x.beta), Math.abs(x.gamma)) > 256 * u &&
+                Math.abs(x.tPlane) > 1e-9
+              ) {
+                decided++;
+                expect(t.hit, `verdict vs exact ${msg}`).toBe(x.hit);
+              }
+            }
+          },
+        ),
+        { seed: 62, numRuns: RUNS },
+      );
+      if (method !== 'exact') expect(decided).toBeGreaterThan(RUNS / 20);
+    },
+    600_000,
+  );
+});
