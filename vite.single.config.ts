@@ -9,7 +9,11 @@ const entry = process.env.RAYLAB_ENTRY === 'deck' ? 'deck.html' : 'index.html';
 
 export default defineConfig({
   base: './',
-  plugins: [katexWoff2Only(), viteSingleFile({ removeViteModuleLoader: true }), contentSecurityPolicy({ hashes: true })],
+  plugins: [
+    katexWoff2Only(),
+    viteSingleFile({ removeViteModuleLoader: true }),
+    contentSecurityPolicy({ hashes: true }),
+  ],
   build: {
     target: 'es2022',
     outDir: 'dist-single',

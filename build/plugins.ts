@@ -51,7 +51,10 @@ export function contentSecurityPolicy(options: { hashes?: boolean; pages?: strin
       order: 'post',
       handler(html, ctx) {
         if (options.hashes || !pages.some((p) => ctx.filename.endsWith(p))) return html;
-        return html.replace('<head>', `<head>\n    <meta http-equiv="Content-Security-Policy" content="${CSP_SERVED}" />`);
+        return html.replace(
+          '<head>',
+          `<head>\n    <meta http-equiv="Content-Security-Policy" content="${CSP_SERVED}" />`,
+        );
       },
     },
     async closeBundle() {
@@ -77,7 +80,7 @@ export function contentSecurityPolicy(options: { hashes?: boolean; pages?: strin
           `style-src ${styles.join(' ')}`,
           'img-src data: blob:',
           'font-src data:',
-          "worker-src blob:",
+          'worker-src blob:',
           "object-src 'none'",
           "base-uri 'none'",
           "form-action 'none'",

@@ -11,6 +11,13 @@
 // calling its method through a parameter is one call site seeing several
 // functions, which V8 will not inline (measured 2.4× slower for spheres).
 
+import {
+  sphereStable32,
+  sphereTextbook32,
+  triangleCramer32,
+  triangleMollerTrumbore32,
+  triangleWatertight32,
+} from './float32';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 import type { SphereMethod, TriangleMethod, TraceOptions } from './types';
@@ -38,9 +45,13 @@ export function intersectSpheres(
   const method = options.method ?? 'stable';
   const precision = options.precision ?? 'float64';
   // Methods and precisions the kernels do not have, and bad ranges, miss everywhere.
-  const ok = precision === 'float64' && resolveRange(options.tMin, options.tMax, range);
-  if (ok && method === 'textbook') return sphereTextbook(rays, spheres, out, n, range[0], range[1]);
-  if (ok && method === 'stable') return sphereStable(rays, spheres, out, n, range[0], range[1]);
+  const ok = resolveRange(options.tMin, options.tMax, range);
+  const f32 = precision === 'float32';
+  if (ok && (f32 || precision === 'float64')) {
+    if (method === 'textbook')
+      return (f32 ? sphereTextbook32 : sphereTextbook)(rays, spheres, out, n, range[0], range[1]);
+    if (method === 'stable') return (f32 ? sphereStable32 : sphereStable)(rays, spheres, out, n, range[0], range[1]);
+  }
   out.fill(Infinity, 0, n);
   return 0;
 }
@@ -56,12 +67,17 @@ export function intersectTriangles(
   const method = options.method ?? 'watertight';
   const precision = options.precision ?? 'float64';
   const cull = options.cullBackfaces === true;
-  const ok = precision === 'float64' && resolveRange(options.tMin, options.tMax, range);
+  const ok = resolveRange(options.tMin, options.tMax, range);
+  const f32 = precision === 'float32';
   const lo = range[0],
     hi = range[1];
-  if (ok && method === 'cramer') return triangleCramer(rays, triangles, out, n, lo, hi, cull);
-  if (ok && method === 'moller-trumbore') return triangleMollerTrumbore(rays, triangles, out, n, lo, hi, cull);
-  if (ok && method === 'watertight') return triangleWatertight(rays, triangles, out, n, lo, hi, cull);
+  if (ok && (f32 || precision === 'float64')) {
+    if (method === 'cramer') return (f32 ? triangleCramer32 : triangleCramer)(rays, triangles, out, n, lo, hi, cull);
+    if (method === 'moller-trumbore')
+      return (f32 ? triangleMollerTrumbore32 : triangleMollerTrumbore)(rays, triangles, out, n, lo, hi, cull);
+    if (method === 'watertight')
+      return (f32 ? triangleWatertight32 : triangleWatertight)(rays, triangles, out, n, lo, hi, cull);
+  }
   out.fill(Infinity, 0, n);
   return 0;
 }

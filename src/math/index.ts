@@ -34,6 +34,6 @@ export { sphereTextbook, sphereStable } from './sphere';
 export { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 export { sphereExact, triangleExact, ratToDouble, decompose, isqrt } from './exact';
 export { REASONS } from './validate';
-export { ulpDistance } from './ulp';
+export { ulpDistance, ulpDistance32 } from './ulp';
 export { computeSlips, createSlips } from './slips';
 export type { Slips } from './slips';

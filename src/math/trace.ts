@@ -3,6 +3,15 @@
 // steps object, so passing `out` lets a caller trace without allocating.
 
 import { sphereExact, triangleDegenerateExact, triangleExact } from './exact';
+import {
+  sphereInputCode32,
+  sphereStable32,
+  sphereTextbook32,
+  triangleCramer32,
+  triangleInputCode32,
+  triangleMollerTrumbore32,
+  triangleWatertight32,
+} from './float32';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 import type {
@@ -29,6 +38,24 @@ const RAY = new Float64Array(6);
 const PRIM = new Float64Array(9);
 const T = new Float64Array(1);
 
+function fillPrim(e: Vec3, d: Vec3, a: Vec3, b: Vec3, c: Vec3): void {
+  RAY[0] = e.x;
+  RAY[1] = e.y;
+  RAY[2] = e.z;
+  RAY[3] = d.x;
+  RAY[4] = d.y;
+  RAY[5] = d.z;
+  PRIM[0] = a.x;
+  PRIM[1] = a.y;
+  PRIM[2] = a.z;
+  PRIM[3] = b.x;
+  PRIM[4] = b.y;
+  PRIM[5] = b.z;
+  PRIM[6] = c.x;
+  PRIM[7] = c.y;
+  PRIM[8] = c.z;
+}
+
 /** The float64 implementation of each sphere method (robust arrives with the precision work). */
 export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = {
   textbook: sphereTextbook,
@@ -42,6 +69,17 @@ export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = {
   'moller-trumbore': triangleMollerTrumbore,
   watertight: triangleWatertight,
   exact: triangleExact,
+};
+
+/** The float32 implementations (exact has none: it is exact). */
+export const SPHERE_CORES_32: Partial<Record<SphereMethod, SphereCore>> = {
+  textbook: sphereTextbook32,
+  stable: sphereStable32,
+};
+export const TRIANGLE_CORES_32: Partial<Record<TriangleMethod, TriangleCore>> = {
+  cramer: triangleCramer32,
+  'moller-trumbore': triangleMollerTrumbore32,
+  watertight: triangleWatertight32,
 };
 
 export const SPHERE_METHODS: readonly SphereMethod[] = ['textbook', 'stable', 'robust', 'exact'];
@@ -128,7 +166,6 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
 function unavailable(method: string, precision: string, known: readonly string[]): string | undefined {
   if (!known.includes(method)) return `unknown method '${String(method)}'`;
   if (precision !== 'float64' && precision !== 'float32') return `unknown precision '${String(precision)}'`;
-  if (precision === 'float32') return 'precision float32 is not implemented yet (it arrives with the precision work)';
   return undefined;
 }
 
@@ -141,10 +178,15 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
   const method = options.method ?? 'stable';
   const precision = options.precision ?? 'float64';
   const trace = out ?? createSphereTrace();
-  const core = SPHERE_CORES[method];
+  const f32 = precision === 'float32';
+  const core = (f32 ? SPHERE_CORES_32 : SPHERE_CORES)[method];
   const why =
     unavailable(method, precision, SPHERE_METHODS) ??
-    (core === undefined ? `method '${method}' is not implemented yet (it arrives with the precision work)` : undefined);
+    (core === undefined
+      ? f32 && SPHERE_CORES[method]
+        ? `method '${method}' has no float32 version`
+        : `method '${method}' is not implemented yet (it arrives with the precision work)`
+      : undefined);
   resetSphere(trace, method, precision, why);
   if (why !== undefined || core === undefined) return trace;
   if (!resolveRange(options.tMin, options.tMax, range)) {
@@ -155,11 +197,7 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
     d = ray.direction,
     c = sphere.center,
     R = sphere.radius;
-  const code = sphereInputCode(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, method === 'exact');
-  if (code !== OK) {
-    trace.invalid = REASONS[code];
-    return trace;
-  }
+  let code = sphereInputCode(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, method === 'exact' || f32);
   RAY[0] = e.x;
   RAY[1] = e.y;
   RAY[2] = e.z;
@@ -170,6 +208,11 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
   PRIM[1] = c.y;
   PRIM[2] = c.z;
   PRIM[3] = R;
+  if (code === OK && f32) code = sphereInputCode32(RAY, 0, PRIM, 0);
+  if (code !== OK) {
+    trace.invalid = REASONS[code];
+    return trace;
+  }
   core(RAY, PRIM, T, 1, range[0], range[1], trace);
   const t = T[0];
   trace.originInside = trace.C < 0;
@@ -214,10 +257,15 @@ export function traceTriangle(
   const method = options.method ?? 'watertight';
   const precision = options.precision ?? 'float64';
   const trace = out ?? createTriangleTrace();
-  const core = TRIANGLE_CORES[method];
+  const f32 = precision === 'float32';
+  const core = (f32 ? TRIANGLE_CORES_32 : TRIANGLE_CORES)[method];
   const why =
     unavailable(method, precision, TRIANGLE_METHODS) ??
-    (core === undefined ? `method '${method}' is not implemented yet (it arrives with the precision work)` : undefined);
+    (core === undefined
+      ? f32 && TRIANGLE_CORES[method]
+        ? `method '${method}' has no float32 version`
+        : `method '${method}' is not implemented yet (it arrives with the precision work)`
+      : undefined);
   resetTriangle(trace, method, precision, why);
   if (why !== undefined || core === undefined) return trace;
   if (!resolveRange(options.tMin, options.tMax, range)) {
@@ -230,11 +278,36 @@ export function traceTriangle(
     b = triangle.b,
     c = triangle.c;
   const exact = method === 'exact';
-  let code = triangleInputCode(e.x, e.y, e.z, d.x, d.y, d.z, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, !exact);
+  let code = triangleInputCode(
+    e.x,
+    e.y,
+    e.z,
+    d.x,
+    d.y,
+    d.z,
+    a.x,
+    a.y,
+    a.z,
+    b.x,
+    b.y,
+    b.z,
+    c.x,
+    c.y,
+    c.z,
+    !exact && !f32,
+  );
   if (code === OK && exact && triangleDegenerateExact(a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z)) code = DEGENERATE;
   if (code !== OK) {
     trace.invalid = REASONS[code];
     return trace;
+  }
+  if (f32) {
+    fillPrim(e, d, a, b, c);
+    code = triangleInputCode32(RAY, 0, PRIM, 0);
+    if (code !== OK) {
+      trace.invalid = REASONS[code];
+      return trace;
+    }
   }
   // Geometric unit normal of the front face, (b − a) × (c − a) normalised.
   const e1x = b.x - a.x,
@@ -251,21 +324,7 @@ export function traceTriangle(
   trace.normal.y = ny / nl;
   trace.normal.z = nz / nl;
   const cull = options.cullBackfaces === true;
-  RAY[0] = e.x;
-  RAY[1] = e.y;
-  RAY[2] = e.z;
-  RAY[3] = d.x;
-  RAY[4] = d.y;
-  RAY[5] = d.z;
-  PRIM[0] = a.x;
-  PRIM[1] = a.y;
-  PRIM[2] = a.z;
-  PRIM[3] = b.x;
-  PRIM[4] = b.y;
-  PRIM[5] = b.z;
-  PRIM[6] = c.x;
-  PRIM[7] = c.y;
-  PRIM[8] = c.z;
+  fillPrim(e, d, a, b, c);
   core(RAY, PRIM, T, 1, range[0], range[1], cull, trace);
   const t = T[0];
   if (t === Infinity) return trace;

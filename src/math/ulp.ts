@@ -21,3 +21,19 @@ export function ulpDistance(a: number, b: number): number {
   const d = ordinal(a) - ordinal(b);
   return Number(d < 0n ? -d : d);
 }
+
+const F32 = new Float32Array(1);
+const I32 = new Int32Array(F32.buffer);
+
+/** As ulpDistance, in float32 ulps, after rounding both to float32. */
+export function ulpDistance32(a: number, b: number): number {
+  const fa = Math.fround(a),
+    fb = Math.fround(b);
+  if (!Number.isFinite(fa) || !Number.isFinite(fb)) return fa === fb ? 0 : NaN;
+  const ord = (x: number) => {
+    F32[0] = x;
+    const i = I32[0];
+    return i < 0 ? -(i & 0x7fffffff) : i;
+  };
+  return Math.abs(ord(fa) - ord(fb));
+}

@@ -10,6 +10,7 @@ export const REASONS = [
   'd·d is outside the double range (rescale d, or use method exact)',
   'degenerate triangle: (b − a) × (c − a) is the zero vector (collinear or repeated vertices)',
   'tMin and tMax must be numbers with tMin ≤ tMax',
+  'a coordinate, or d·d, is beyond the float32 range (|x| ≤ 3.4e38; d·d > 0)',
 ] as const;
 
 export const OK = 0;
@@ -19,6 +20,7 @@ export const BAD_RADIUS = 3;
 export const DD_RANGE = 4;
 export const DEGENERATE = 5;
 export const BAD_RANGE = 6;
+export const F32_RANGE = 7;
 
 /** x·0 is 0 for finite x and NaN for ±∞ or NaN, so one sum checks them all. */
 function finite3(x: number, y: number, z: number): boolean {

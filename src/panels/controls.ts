@@ -46,7 +46,7 @@ export const SETTINGS: Setting[] = [
     kind: 'select',
     options: [
       { value: 'float64', label: 'float64' },
-      { value: 'float32', label: 'float32', disabled: unavailable },
+      { value: 'float32', label: 'float32 (GPU-like)' },
     ],
   },
   {

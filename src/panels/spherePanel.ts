@@ -4,7 +4,7 @@
 // returned; computes no geometry.
 
 import type { SphereTrace } from '../math';
-import { ulpDistance } from '../math';
+import { ulpDistance, ulpDistance32 } from '../math';
 import type { AppState } from '../state/state';
 import { visibleRows } from '../state/steps';
 import { h, setText, toggleClass } from './dom';
@@ -136,7 +136,7 @@ export class SpherePanel {
     s.t0.set(t.t0, dg);
     s.t1.set(t.t1, dg);
     s.t.set(t.t, dg);
-    const ulps = t.hit && exact.hit ? ulpDistance(t.t, exact.t) : NaN;
+    const ulps = t.hit && exact.hit ? (t.precision === 'float32' ? ulpDistance32 : ulpDistance)(t.t, exact.t) : NaN;
     s.tErrorUlps.set(ulps, 3);
     setText(
       this.errNote,

@@ -4,7 +4,7 @@
 // trace (Shirley's entries); β, γ, α, t come from the chosen method.
 
 import type { TriangleTrace } from '../math';
-import { ulpDistance } from '../math';
+import { ulpDistance, ulpDistance32 } from '../math';
 import type { AppState } from '../state/state';
 import { visibleRows } from '../state/steps';
 import { h, setText, toggleClass } from './dom';
@@ -160,7 +160,10 @@ export class TrianglePanel {
     s.alpha.set(t.alpha, dg);
     s.tPlane.set(t.tPlane, dg);
     s.t.set(t.t, dg);
-    s.tErrorUlps.set(t.hit && exact.hit ? ulpDistance(t.t, exact.t) : NaN, 3);
+    s.tErrorUlps.set(
+      t.hit && exact.hit ? (t.precision === 'float32' ? ulpDistance32 : ulpDistance)(t.t, exact.t) : NaN,
+      3,
+    );
     setText(
       this.errNote,
       t.hit !== exact.hit ? ` — the verdict differs from exact (${exact.hit ? 'exact hits' : 'exact misses'})` : '',

@@ -74,6 +74,7 @@ export interface StateJSON {
   c: { x: number; y: number; z: number };
   sphereMethod: string;
   triangleMethod: string;
+  precision?: string;
   cullBackfaces: boolean;
 }
 

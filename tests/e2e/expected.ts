@@ -1,16 +1,26 @@
 // What every data-quantity on the page must show for a state, computed in
 // node with the same math module the page uses.
-import { traceSphere, traceTriangle, ulpDistance, type SphereMethod, type TriangleMethod } from '../../src/math';
+import {
+  traceSphere,
+  traceTriangle,
+  ulpDistance,
+  ulpDistance32,
+  type Precision,
+  type SphereMethod,
+  type TriangleMethod,
+} from '../../src/math';
 import type { StateJSON } from './browser';
 
 export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>; triangle: Map<string, number> } {
   const ray = { origin: s.e, direction: s.d };
   const sph = { center: s.center, radius: s.radius };
   const tri = { a: s.a, b: s.b, c: s.c };
-  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod });
+  const precision = (s.precision ?? 'float64') as Precision;
+  const ulp = precision === 'float32' ? ulpDistance32 : ulpDistance;
+  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod, precision });
   const sx = traceSphere(ray, sph, { method: 'exact' });
   const cull = s.cullBackfaces;
-  const tt = traceTriangle(ray, tri, { method: s.triangleMethod as TriangleMethod, cullBackfaces: cull });
+  const tt = traceTriangle(ray, tri, { method: s.triangleMethod as TriangleMethod, precision, cullBackfaces: cull });
   const tc = traceTriangle(ray, tri, { method: 'cramer', cullBackfaces: cull });
   const tx = traceTriangle(ray, tri, { method: 'exact', cullBackfaces: cull });
   const sphere = new Map<string, number>();
@@ -24,12 +34,12 @@ export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>;
   vec(sphere, 'center', s.center);
   sphere.set('R', s.radius);
   for (const k of ['A', 'B', 'C', 'discriminant', 'perpDistance', 't0', 't1', 't'] as const) sphere.set(k, st[k]);
-  sphere.set('tErrorUlps', st.hit && sx.hit ? ulpDistance(st.t, sx.t) : NaN);
+  sphere.set('tErrorUlps', st.hit && sx.hit ? ulp(st.t, sx.t) : NaN);
   vec(sphere, 'point', st.point);
   vec(sphere, 'normal', st.normal);
   const triangle = new Map<string, number>();
   for (const k of ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const) triangle.set(k, tc[k]);
   for (const k of ['beta', 'gamma', 'alpha', 'tPlane', 't'] as const) triangle.set(k, tt[k]);
-  triangle.set('tErrorUlps', tt.hit && tx.hit ? ulpDistance(tt.t, tx.t) : NaN);
+  triangle.set('tErrorUlps', tt.hit && tx.hit ? ulp(tt.t, tx.t) : NaN);
   return { sphere, triangle };
 }

@@ -189,6 +189,25 @@ describe('the page', () => {
     await page.close();
   });
 
+  test('float32: a tiny far sphere defeats textbook’s discriminant, stable holds; ulps in float32 units', async () => {
+    const { page, log } = await openPage(
+      browser,
+      base + '#e=0,0,0&d=0,0,1&center=0,0,1000&radius=0.01&sphereMethod=textbook',
+    );
+    await page.selectOption('#set-precision', 'float32');
+    await settle(page);
+    // f·f = 10⁶ and R² = 10⁻⁴: in float32 C rounds to 10⁶, B² − 4AC = 0 — a "graze" through the middle
+    expect(await page.getAttribute('[data-panel="sphere"] [data-quantity="discriminant"]', 'data-value')).toBe('0');
+    expect(await page.textContent('[data-panel="sphere"] .case')).toMatch(/Tangent/);
+    await expectPanelsMatchMath(page);
+    await page.selectOption('#set-sphereMethod', 'stable');
+    await settle(page);
+    expect(await page.textContent('[data-panel="sphere"] .case')).toMatch(/Two hits/);
+    await expectPanelsMatchMath(page);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
   test('every preset shows the math module’s numbers', async () => {
     const { page } = await openPage(browser, base);
     const ids = await page.$$eval('[data-preset]', (els) => els.map((e) => e.getAttribute('data-preset')!));

@@ -7,7 +7,12 @@ import { intersectSpheres, intersectTriangles, traceSphere, traceTriangle } from
 const coord = fc.double({ min: -8, max: 8, noNaN: true });
 const N = 400;
 
-describe.each(['textbook', 'stable'] as const)('intersectSpheres (%s)', (method) => {
+describe.each([
+  ['textbook', 'float64'],
+  ['stable', 'float64'],
+  ['textbook', 'float32'],
+  ['stable', 'float32'],
+] as const)('intersectSpheres (%s, %s)', (method, precision) => {
   test('matches traceSphere exactly, ray by ray', () => {
     fc.assert(
       fc.property(
@@ -22,7 +27,7 @@ describe.each(['textbook', 'stable'] as const)('intersectSpheres (%s)', (method)
             spheres[4 * i + 3] = Math.abs(xs[10 * i + 9]) + 0.5;
           }
           const out = new Float64Array(N);
-          const hits = intersectSpheres(rays, spheres, out, { method, tMin });
+          const hits = intersectSpheres(rays, spheres, out, { method, precision, tMin });
           let count = 0;
           for (let i = 0; i < N; i++) {
             const r = rays.subarray(6 * i, 6 * i + 6),
@@ -30,7 +35,7 @@ describe.each(['textbook', 'stable'] as const)('intersectSpheres (%s)', (method)
             const tr = traceSphere(
               { origin: { x: r[0], y: r[1], z: r[2] }, direction: { x: r[3], y: r[4], z: r[5] } },
               { center: { x: s[0], y: s[1], z: s[2] }, radius: s[3] },
-              { method, tMin },
+              { method, precision, tMin },
             );
             if (tr.hit) count++;
             expect(out[i], `ray ${i}: ${[...r]} sphere ${[...s]}`).toBe(tr.hit ? tr.t : Infinity);
@@ -44,7 +49,14 @@ describe.each(['textbook', 'stable'] as const)('intersectSpheres (%s)', (method)
   });
 });
 
-describe.each(['cramer', 'moller-trumbore', 'watertight'] as const)('intersectTriangles (%s)', (method) => {
+describe.each([
+  ['cramer', 'float64'],
+  ['moller-trumbore', 'float64'],
+  ['watertight', 'float64'],
+  ['cramer', 'float32'],
+  ['moller-trumbore', 'float32'],
+  ['watertight', 'float32'],
+] as const)('intersectTriangles (%s, %s)', (method, precision) => {
   test.each([false, true])('matches traceTriangle exactly (cull %s)', (cullBackfaces) => {
     fc.assert(
       fc.property(fc.array(coord, { minLength: 15 * N, maxLength: 15 * N }), (xs) => {
@@ -55,7 +67,7 @@ describe.each(['cramer', 'moller-trumbore', 'watertight'] as const)('intersectTr
           tris.set(xs.slice(15 * i + 6, 15 * i + 15), 9 * i);
         }
         const out = new Float64Array(N);
-        const hits = intersectTriangles(rays, tris, out, { method, cullBackfaces });
+        const hits = intersectTriangles(rays, tris, out, { method, precision, cullBackfaces });
         let count = 0;
         for (let i = 0; i < N; i++) {
           const r = rays.subarray(6 * i, 6 * i + 6),
@@ -64,7 +76,7 @@ describe.each(['cramer', 'moller-trumbore', 'watertight'] as const)('intersectTr
           const tr = traceTriangle(
             { origin: p(r, 0), direction: p(r, 3) },
             { a: p(t, 0), b: p(t, 3), c: p(t, 6) },
-            { method, cullBackfaces },
+            { method, precision, cullBackfaces },
           );
           if (tr.hit) count++;
           expect(out[i], `ray ${i}: ${[...r]} triangle ${[...t]}`).toBe(tr.hit ? tr.t : Infinity);

@@ -6,6 +6,7 @@ import {
   intersectTriangles,
   traceSphere,
   traceTriangle,
+  type Precision,
   type SphereMethod,
   type TriangleMethod,
 } from '../../src/math';
@@ -100,7 +101,12 @@ test('unknown methods and not-yet-available ones are reported, not thrown', () =
   const { ray, sphere } = sphereFrom(goodSphere);
   expect(traceSphere(ray, sphere, { method: 'magic' as SphereMethod }).invalid).toMatch(/unknown method/);
   expect(traceSphere(ray, sphere, { method: 'robust' }).invalid).toMatch(/not implemented yet/);
-  expect(traceSphere(ray, sphere, { precision: 'float32' }).invalid).toMatch(/float32/);
+  expect(traceSphere(ray, sphere, { method: 'exact', precision: 'float32' }).invalid).toMatch(/no float32 version/);
+  expect(traceSphere(ray, sphere, { precision: 'float64x' as Precision }).invalid).toMatch(/unknown precision/);
+  // beyond float32's range: valid as doubles, invalid once rounded to float32
+  const huge = sphereFrom([0, 0, 1e39, 0, 0, -1, 0, 0, 0, 1]);
+  expect(traceSphere(huge.ray, huge.sphere, { precision: 'float32' }).invalid).toMatch(/float32 range/);
+  expect(traceSphere(huge.ray, huge.sphere).invalid).toBeUndefined();
 });
 
 describe('batch kernels miss on every invalid input', () => {

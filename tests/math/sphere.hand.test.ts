@@ -1,7 +1,7 @@
 // Hand-worked ray–sphere cases: every intermediate asserted, inputs exact in
 // binary, the arithmetic in the comment. Every method must give these numbers.
 import { describe, expect, test } from 'vitest';
-import { traceSphere, type SphereMethod } from '../../src/math';
+import { traceSphere, type Precision, type SphereMethod } from '../../src/math';
 import { ray, show, sphere, v } from './helpers';
 
 interface Case {
@@ -322,14 +322,21 @@ const cases: Case[] = [
   },
 ];
 
-const methods: SphereMethod[] = ['textbook', 'stable', 'exact'];
+// Every input and intermediate here is exact in float32 too, so float32 must agree.
+const methods: [SphereMethod, Precision][] = [
+  ['textbook', 'float64'],
+  ['stable', 'float64'],
+  ['exact', 'float64'],
+  ['textbook', 'float32'],
+  ['stable', 'float32'],
+];
 
-describe.each(methods)('sphere, hand-worked, method %s', (method) => {
+describe.each(methods)('sphere, hand-worked, method %s, %s', (method, precision) => {
   test.each(cases)('$name', (k) => {
     const r = ray(v(...k.e), v(...k.d));
     const s = sphere(v(...k.c), k.R);
-    const tr = traceSphere(r, s, { method, tMin: k.tMin, tMax: k.tMax });
-    const msg = show({ method, ...k });
+    const tr = traceSphere(r, s, { method, precision, tMin: k.tMin, tMax: k.tMax });
+    const msg = show({ method, precision, ...k });
     expect(tr.invalid, msg).toBeUndefined();
     expect(tr.A, msg).toBe(k.A);
     expect(tr.B, msg).toBe(k.B);

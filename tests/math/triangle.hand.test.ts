@@ -8,7 +8,7 @@
 //   β = (j·1)/M = x;  ak − jb = y, jc − al = −2, bl − kc = 0
 //   γ = (i·y)/M = y;  t = −(e·(−2))/M = −2/(−1) = 2.
 import { describe, expect, test } from 'vitest';
-import { traceTriangle, type TriangleMethod } from '../../src/math';
+import { traceTriangle, type Precision, type TriangleMethod } from '../../src/math';
 import { ray, show, tri, v } from './helpers';
 
 type V = [number, number, number];
@@ -211,13 +211,20 @@ const cases: Case[] = [
 ];
 
 const methods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'exact'];
+// Every input and intermediate here is exact in float32 too, so float32 must agree.
+const runs: [TriangleMethod, Precision][] = [
+  ...methods.map((m) => [m, 'float64'] as [TriangleMethod, Precision]),
+  ['cramer', 'float32'],
+  ['moller-trumbore', 'float32'],
+  ['watertight', 'float32'],
+];
 
-describe.each(methods)('triangle, hand-worked, method %s', (method) => {
+describe.each(runs)('triangle, hand-worked, method %s, %s', (method, precision) => {
   test.each(cases)('$name', (k) => {
     const [a, b, c] = k.tri ?? base;
     const T = tri(v(...a), v(...b), v(...c));
-    const tr = traceTriangle(ray(v(...k.e), v(...k.d)), T, { method, tMin: k.tMin, cullBackfaces: k.cull });
-    const msg = show({ method, ...k });
+    const tr = traceTriangle(ray(v(...k.e), v(...k.d)), T, { method, precision, tMin: k.tMin, cullBackfaces: k.cull });
+    const msg = show({ method, precision, ...k });
     expect(tr.invalid, msg).toBeUndefined();
     expect(tr.hit, msg).toBe(k.hit);
     expect(tr.beta, msg).toBe(k.beta);
