@@ -59,7 +59,8 @@ function validBits(
  * |discriminant| exceeds that; tests/math/properties.test.ts holds it to that.
  * On the ordinary scene (see sphereStable) t is within 4096 ulps of the
  * correctly rounded root (265 measured over 20,000 cases): the near root's
- * −B + √disc cancels.
+ * −B + √disc cancels. On tiny far spheres and grazing rays it misclassifies,
+ * and tests/stability asserts that it still does: that is the lesson.
  */
 export function sphereTextbook(
   rays: Float64Array,
@@ -135,6 +136,12 @@ export function sphereTextbook(
  * root (4 measured over 20,000 cases). Near grazing t's condition number grows
  * like 1/√(R − |l|), and far from the sphere C = |f|² − R² still cancels: the
  * precision issue's `robust` method certifies those.
+ *
+ * Hard cases (tests/stability): exact verdicts and t within 8 ulps on tiny far
+ * spheres (distance/R to 1e12), offsets to 1e12 and |d| from 1e-150 to 1e150;
+ * within 128 ulps with the origin inside; exact verdicts but up to 2048 ulps
+ * with the origin just outside a huge sphere (C cancels), and on grazing rays
+ * (t's conditioning).
  */
 export function sphereStable(
   rays: Float64Array,

@@ -252,7 +252,10 @@ export function triangleMollerTrumbore(
  * > 0 is a front face in every octant. α = U/det, β = V/det, γ = W/det.
  *
  * Bound: as for cramer (β, γ 24·2⁻⁵³ and tPlane 5 ulps measured); and the
- * verdict is consistent across shared edges in any case.
+ * verdict is consistent across shared edges in any case: no cracks in closed
+ * meshes at shared edges and vertices (tests/stability), where cramer and
+ * Möller–Trumbore do crack. Rays nearly parallel to the plane (1e-9 rad):
+ * exact verdicts, t within 8 ulps. Slivers: measured, not bounded.
  */
 export function triangleWatertight(
   rays: Float64Array,
