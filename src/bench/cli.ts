@@ -20,6 +20,7 @@ const sphere = timeInterleaved(
     { name: 'three.js Ray.intersectSphere', run: () => peerSpheres(peer) },
     { name: 'textbook', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'textbook' }) },
     { name: 'stable', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'stable' }) },
+    { name: 'robust', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'robust' }) },
   ],
   n,
   rounds,

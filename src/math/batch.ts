@@ -18,6 +18,7 @@ import {
   triangleMollerTrumbore32,
   triangleWatertight32,
 } from './float32';
+import { sphereRobust } from './robust';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 import type { SphereMethod, TriangleMethod, TraceOptions } from './types';
@@ -51,6 +52,7 @@ export function intersectSpheres(
     if (method === 'textbook')
       return (f32 ? sphereTextbook32 : sphereTextbook)(rays, spheres, out, n, range[0], range[1]);
     if (method === 'stable') return (f32 ? sphereStable32 : sphereStable)(rays, spheres, out, n, range[0], range[1]);
+    if (method === 'robust' && !f32) return sphereRobust(rays, spheres, out, n, range[0], range[1]);
   }
   out.fill(Infinity, 0, n);
   return 0;

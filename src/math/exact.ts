@@ -175,7 +175,7 @@ export function sphereExact(
   return hits;
 }
 
-function sphereExactOne(
+export function sphereExactOne(
   x: Float64Array,
   i: number,
   p: Float64Array,
@@ -286,7 +286,7 @@ export function triangleExact(
   return hits;
 }
 
-function triangleExactOne(
+export function triangleExactOne(
   x: Float64Array,
   i: number,
   p: Float64Array,

@@ -31,7 +31,7 @@ const bit = (b: boolean): number => (b as unknown as number) | 0;
  * and NaN otherwise; A·0 === 0 and A > 0 say d is finite, nonzero and d·d
  * neither overflows nor underflows.
  */
-function validBits(
+export function validBits(
   ox: number,
   oy: number,
   oz: number,

@@ -12,6 +12,7 @@ import {
   triangleMollerTrumbore32,
   triangleWatertight32,
 } from './float32';
+import { sphereRobust } from './robust';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 import type {
@@ -56,14 +57,15 @@ function fillPrim(e: Vec3, d: Vec3, a: Vec3, b: Vec3, c: Vec3): void {
   PRIM[8] = c.z;
 }
 
-/** The float64 implementation of each sphere method (robust arrives with the precision work). */
+/** The float64 implementation of each sphere method. */
 export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = {
   textbook: sphereTextbook,
   stable: sphereStable,
+  robust: sphereRobust,
   exact: sphereExact,
 };
 
-/** The float64 implementation of each triangle method. */
+/** The float64 implementation of each triangle method (robust, for triangles, is still to come). */
 export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = {
   cramer: triangleCramer,
   'moller-trumbore': triangleMollerTrumbore,

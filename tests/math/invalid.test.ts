@@ -11,7 +11,7 @@ import {
   type TriangleMethod,
 } from '../../src/math';
 
-const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'exact'];
+const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'robust', 'exact'];
 const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'exact'];
 const bad = [NaN, Infinity, -Infinity];
 
@@ -100,7 +100,14 @@ test('bad t ranges are invalid', () => {
 test('unknown methods and not-yet-available ones are reported, not thrown', () => {
   const { ray, sphere } = sphereFrom(goodSphere);
   expect(traceSphere(ray, sphere, { method: 'magic' as SphereMethod }).invalid).toMatch(/unknown method/);
-  expect(traceSphere(ray, sphere, { method: 'robust' }).invalid).toMatch(/not implemented yet/);
+  expect(traceSphere(ray, sphere, { method: 'robust', precision: 'float32' }).invalid).toMatch(/no float32 version/);
+  expect(
+    traceTriangle(
+      { origin: ray.origin, direction: ray.direction },
+      { a: { x: 0, y: 0, z: 0 }, b: { x: 1, y: 0, z: 0 }, c: { x: 0, y: 1, z: 0 } },
+      { method: 'robust' },
+    ).invalid,
+  ).toMatch(/not implemented yet/);
   expect(traceSphere(ray, sphere, { method: 'exact', precision: 'float32' }).invalid).toMatch(/no float32 version/);
   expect(traceSphere(ray, sphere, { precision: 'float64x' as Precision }).invalid).toMatch(/unknown precision/);
   // beyond float32's range: valid as doubles, invalid once rounded to float32
@@ -110,7 +117,7 @@ test('unknown methods and not-yet-available ones are reported, not thrown', () =
 });
 
 describe('batch kernels miss on every invalid input', () => {
-  test.each(['textbook', 'stable'] as const)('spheres (%s)', (method) => {
+  test.each(['textbook', 'stable', 'robust'] as const)('spheres (%s)', (method) => {
     const all = [...sphereNonFinite, ...sphereOther, { x: [0, 0, 5, 0, 0, -1e-200, 0, 0, 0, 1] }];
     const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
     const spheres = new Float64Array(all.flatMap(({ x }) => x.slice(6)));

@@ -326,6 +326,7 @@ const cases: Case[] = [
 const methods: [SphereMethod, Precision][] = [
   ['textbook', 'float64'],
   ['stable', 'float64'],
+  ['robust', 'float64'],
   ['exact', 'float64'],
   ['textbook', 'float32'],
   ['stable', 'float32'],

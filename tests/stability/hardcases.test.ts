@@ -24,6 +24,13 @@ afterAll(() => {
 });
 
 describe('spheres', () => {
+  test('robust: on every sphere family the verdict is exact’s and t within 4 ulps of the correctly rounded root', () => {
+    for (const f of spheres) {
+      const s = run(f.id, 'robust');
+      expect(s.misclassified, f.id).toBe(0);
+      if (!Number.isNaN(s.ulpMax)) expect(s.ulpMax, f.id).toBeLessThanOrEqual(4);
+    }
+  });
   test('stable, float64: tiny far spheres, offsets and |d| from 1e-150 to 1e150 — exact verdicts, t within 8 ulps', () => {
     for (const id of ['tiny-far', 'offset', 'scaled-d']) {
       const s = run(id, 'stable');
