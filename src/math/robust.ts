@@ -193,10 +193,6 @@ export function sphereRobust(
     if (tier === 2) {
       // Tier 3: exact (fills the steps with exact's numbers).
       t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
-      if (s !== undefined) {
-        t0 = s.t0;
-        t1 = s.t1;
-      }
     } else if (s !== undefined) {
       s.A = A;
       s.B = 2 * h;

@@ -277,7 +277,8 @@ describe('accessibility', () => {
       ['light', '#embed=1'],
       ['dark', '#lecture=1&step=10'],
     ] as const) {
-      const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+      // bypassCSP: the page's policy (rightly) refuses the injected axe script
+      const page = await browser.newPage({ viewport: { width: 1280, height: 720 }, bypassCSP: true });
       await page.emulateMedia({ colorScheme: scheme });
       await page.goto(base + hash);
       await ready(page);
