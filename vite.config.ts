@@ -6,6 +6,7 @@ import { contentSecurityPolicy, katexWoff2Only } from './build/plugins.ts';
 export default defineConfig({
   base: './',
   plugins: [katexWoff2Only(), contentSecurityPolicy()],
+  worker: { format: 'es' },
   build: {
     target: 'es2022',
     sourcemap: true,

@@ -14,6 +14,7 @@ export default defineConfig({
     viteSingleFile({ removeViteModuleLoader: true }),
     contentSecurityPolicy({ hashes: true }),
   ],
+  worker: { format: 'es' },
   build: {
     target: 'es2022',
     outDir: 'dist-single',

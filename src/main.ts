@@ -21,6 +21,7 @@ import {
 import { Controls } from './panels/controls';
 import { h, setText } from './panels/dom';
 import { SlipsPanel } from './panels/slipsPanel';
+import { SpeedPanel } from './panels/speedPanel';
 import { sphereCase, SpherePanel } from './panels/spherePanel';
 import { triangleCase, TrianglePanel } from './panels/trianglePanel';
 import { copyText, KeyStrip, StepBar, valuesAsLatex } from './panels/share';
@@ -76,6 +77,7 @@ const viewMsg = h('p', { class: 'view-msg hidden' });
 const spherePanel = new SpherePanel();
 const trianglePanel = new TrianglePanel();
 const slipsPanel = new SlipsPanel();
+const speedPanel = new SpeedPanel();
 let scene: SceneView | null = null;
 let handles: Handles | null = null;
 let focusedHandle: string | null = null;
@@ -193,7 +195,9 @@ app.append(
       controls.values,
       spherePanel.el,
       trianglePanel.el,
+      controls.hardCases,
       slipsPanel.el,
+      speedPanel.el,
     ),
   ),
 );

@@ -1,11 +1,23 @@
 // npm run bench: the batch kernels against three.js's Ray on the same 64k
-// rays and primitives, interleaved in one process. Prints M tests/s and the
-// ratio to the peer, and writes bench-results/report.json.
+// rays and primitives, interleaved in one process (speed), and every method ×
+// precision on the hard-case families against exact (error), three.js
+// included. Prints the table; writes bench-results/report.json, report.md and
+// report.svg (speed against error, log axes, Pareto front marked).
+import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
-import { intersectSpheres, intersectTriangles } from '../math';
-import { makePeerData, peerSpheres, peerTriangles, THREE_REVISION } from '../scene/threePeer';
-import { timeInterleaved, type Timing } from './harness';
+import { intersectSpheres, intersectTriangles, type Precision } from '../math';
+import {
+  makePeerData,
+  peerSpheres,
+  peerSphereTs,
+  peerTriangles,
+  peerTriangleTs,
+  THREE_REVISION,
+} from '../scene/threePeer';
+import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
+import { median, timePairs, type PairTiming } from './harness';
+import { markdown, svg, type Entry } from './report';
 import { makeScene } from './scene';
 
 const n = Number(process.env.BENCH_N ?? 65536);
@@ -15,56 +27,134 @@ const out = new Float64Array(n);
 const peer = makePeerData(scene.sphereRays, scene.spheres, new Float64Array(0));
 const peerT = makePeerData(scene.triangleRays, new Float64Array(0), scene.triangles);
 
-const sphere = timeInterleaved(
-  [
-    { name: 'three.js Ray.intersectSphere', run: () => peerSpheres(peer) },
-    { name: 'textbook', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'textbook' }) },
-    { name: 'stable', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'stable' }) },
-    { name: 'robust', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'robust' }) },
-  ],
-  n,
-  rounds,
-);
-const triangle = timeInterleaved(
-  [
-    { name: 'three.js Ray.intersectTriangle', run: () => peerTriangles(peerT) },
-    { name: 'cramer', run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'cramer' }) },
-    {
-      name: 'moller-trumbore',
-      run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'moller-trumbore' }),
-    },
-    {
-      name: 'watertight',
-      run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'watertight' }),
-    },
-  ],
-  n,
-  rounds,
-);
+type M = { method: string; precision: Precision };
+const sphereMethods: M[] = [
+  { method: 'textbook', precision: 'float64' },
+  { method: 'stable', precision: 'float64' },
+  { method: 'robust', precision: 'float64' },
+  { method: 'textbook', precision: 'float32' },
+  { method: 'stable', precision: 'float32' },
+];
+const triangleMethods: M[] = ['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
+  { method, precision: 'float64' as Precision },
+  { method, precision: 'float32' as Precision },
+]);
+const label = (m: M) => `${m.method} ${m.precision}`;
 
-function table(title: string, rows: Timing[]): string {
-  const peerRow = rows[0];
-  const lines = [
-    `${title}`,
-    `${'method'.padEnd(32)} ${'M tests/s'.padStart(10)} ${'× three.js'.padStart(11)} ${'hits'.padStart(7)}`,
-  ];
-  for (const r of rows)
-    lines.push(
-      `${r.name.padEnd(32)} ${r.mTestsPerS.toFixed(1).padStart(10)} ${(peerRow.medianMs / r.medianMs).toFixed(2).padStart(11)} ${String(r.hits).padStart(7)}`,
-    );
-  return lines.join('\n');
+// Each kernel is timed against three.js's Ray in a pair of its own, in a fresh
+// node process: what ran before changes the JIT's choices and the peer's cache
+// behaviour (measured: the same textbook kernel at 37 or 65 M tests/s, three.js's
+// sphere test at 34 or 49, depending on the company), so no pair inherits
+// another's state.
+function pairInChild(kind: 'sphere' | 'triangle', m: M): PairTiming {
+  const r = spawnSync(process.execPath, [process.argv[1], '--pair', kind, m.method, m.precision], {
+    encoding: 'utf8',
+    env: { ...process.env },
+  });
+  if (r.status !== 0) throw new Error(`pair ${kind} ${label(m)} failed: ${r.stderr}`);
+  return JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming;
 }
 
-const cpu = cpus()[0]?.model ?? 'unknown CPU';
-console.log(`raylab bench: ${n} ray–primitive pairs, ${rounds} interleaved rounds after warm-up, medians`);
-console.log(`node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}\n`);
-console.log(table('Spheres', sphere));
-console.log();
-console.log(table('Triangles', triangle));
+const pairArg = process.argv.indexOf('--pair');
+if (pairArg >= 0) {
+  const [kind, method, precision] = process.argv.slice(pairArg + 1);
+  const m = { method, precision: precision as Precision };
+  const [t] =
+    kind === 'sphere'
+      ? timePairs(
+          { name: 'three.js Ray', run: () => peerSpheres(peer) },
+          [
+            {
+              name: label(m),
+              run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, m as { method: 'stable' }),
+            },
+          ],
+          n,
+          rounds,
+        )
+      : timePairs(
+          { name: 'three.js Ray', run: () => peerTriangles(peerT) },
+          [
+            {
+              name: label(m),
+              run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, m as { method: 'watertight' }),
+            },
+          ],
+          n,
+          rounds,
+        );
+  console.log(JSON.stringify(t));
+  process.exit(0);
+}
 
+// Three fresh processes per pair; the one with the median ratio is reported.
+const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
+function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
+  const runs = Array.from({ length: REPEATS }, () => pairInChild(kind, m)).sort((a, b) => a.ratio - b.ratio);
+  return runs[runs.length >> 1];
+}
+const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
+const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
+
+// Errors on the hard cases.
+const sf = sphereFamilies(400);
+const tf = triangleFamilies(400);
+const entries: Entry[] = [];
+
+entries.push({
+  name: 'three.js Ray',
+  kind: 'sphere',
+  mTestsPerS: median(sphereTimes.map((t) => t.peerMTestsPerS)),
+  ratio: 1,
+  families: sf.map((f) => {
+    const ts = new Float64Array(f.exact.length);
+    peerSphereTs(f.rays, f.spheres, ts);
+    return compare(f, ts, 'three.js', 'float64');
+  }),
+});
+sphereMethods.forEach((m, k) =>
+  entries.push({
+    name: label(m),
+    kind: 'sphere',
+    mTestsPerS: sphereTimes[k].mTestsPerS,
+    ratio: sphereTimes[k].ratio,
+    families: sf.map((f) => measure(f, m.method, m.precision)),
+  }),
+);
+entries.push({
+  name: 'three.js Ray',
+  kind: 'triangle',
+  mTestsPerS: median(triangleTimes.map((t) => t.peerMTestsPerS)),
+  ratio: 1,
+  families: tf.map((f) => {
+    const ts = new Float64Array(f.exact.length);
+    peerTriangleTs(f.rays, f.triangles, ts);
+    return compare(f, ts, 'three.js', 'float64');
+  }),
+});
+triangleMethods.forEach((m, k) =>
+  entries.push({
+    name: label(m),
+    kind: 'triangle',
+    mTestsPerS: triangleTimes[k].mTestsPerS,
+    ratio: triangleTimes[k].ratio,
+    families: tf.map((f) => measure(f, m.method, m.precision)),
+  }),
+);
+
+const cpu = cpus()[0]?.model ?? 'unknown CPU';
+const header = [
+  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (the median of three), the ratio from that pair;`,
+  `errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
+  `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
+].join('\n');
+const md = markdown(entries, header);
+console.log(md);
 mkdirSync('bench-results', { recursive: true });
 writeFileSync(
   'bench-results/report.json',
-  JSON.stringify({ node: process.version, cpu, three: THREE_REVISION, n, rounds, sphere, triangle }, null, 2),
+  JSON.stringify({ node: process.version, cpu, three: THREE_REVISION, n, rounds, entries }, null, 2),
 );
-console.log('\nwrote bench-results/report.json');
+writeFileSync('bench-results/report.md', md + '\n');
+writeFileSync('bench-results/report.svg', svg(entries, 'raylab: speed against wrong verdicts on the hard cases'));
+console.log('wrote bench-results/report.json, report.md, report.svg');

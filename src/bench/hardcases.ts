@@ -406,7 +406,7 @@ export interface FamilyStats {
   method: string;
   precision: Precision;
   cases: number;
-  /** verdicts that differ from exact */
+  /** verdicts that differ from exact (for a closed mesh: rays that hit it falsely; cracks are counted apart) */
   misclassified: number;
   /** both hit: t error in ulps of the precision */
   ulpMedian: number;
@@ -424,11 +424,16 @@ function quantile(xs: number[], q: number): number {
 
 /** Runs one method × precision over a family with the batch kernels and compares with exact. */
 export function measure(f: Family, method: string, precision: Precision): FamilyStats {
-  const n = f.exact.length;
-  const out = new Float64Array(n);
+  const out = new Float64Array(f.exact.length);
   if (f.kind === 'sphere')
     intersectSpheres(f.rays, f.spheres, out, { method: method as 'stable', precision, tMin: f.tMin });
   else intersectTriangles(f.rays, f.triangles, out, { method: method as 'watertight', precision });
+  return compare(f, out, method, precision);
+}
+
+/** Compares a method's t per case (+Infinity for a miss) with exact's. */
+export function compare(f: Family, out: Float64Array, method: string, precision: Precision): FamilyStats {
+  const n = f.exact.length;
   const ulp = precision === 'float32' ? ulpDistance32 : ulpDistance;
   let mis = 0;
   const errs: number[] = [];
@@ -440,6 +445,10 @@ export function measure(f: Family, method: string, precision: Precision): Family
   }
   let cracks = 0;
   if (f.kind === 'triangle' && f.group !== undefined) {
+    // A mesh's verdict is per ray (does it hit the mesh?): a crack is exact
+    // hitting and the method missing every triangle; a false hit the reverse.
+    // Which of two triangles at a shared edge reports the hit is not an error.
+    mis = 0;
     for (let i = 0; i < n; i += f.group) {
       let ex = false,
         me = false;
@@ -448,6 +457,7 @@ export function measure(f: Family, method: string, precision: Precision): Family
         me ||= out[i + k] !== Infinity;
       }
       if (ex && !me) cracks++;
+      else if (me && !ex) mis++;
     }
   }
   return {

@@ -47,3 +47,30 @@ export function timeInterleaved(contestants: Contestant[], n: number, rounds = 2
     return { name: c.name, medianMs: med, minMs: Math.min(...times[k]), mTestsPerS: n / med / 1e3, hits: hits[k] };
   });
 }
+
+export interface PairTiming extends Timing {
+  /** The peer's speed measured in this contestant's own pair. */
+  peerMTestsPerS: number;
+  /** peer time / contestant time, from the same interleaved pair. */
+  ratio: number;
+}
+
+/**
+ * Times each contestant against the peer in a pair of its own, interleaved.
+ * The peer's speed depends on what else runs between its passes (its objects
+ * are scattered over the heap; measured: three.js's sphere test drops from 49
+ * to 34 M tests/s when four kernels share the rounds), so each ratio comes from
+ * a pair that differs only in the contestant.
+ */
+export function timePairs(
+  peer: Contestant,
+  contestants: Contestant[],
+  n: number,
+  rounds = 21,
+  warmup = 20,
+): PairTiming[] {
+  return contestants.map((c) => {
+    const [p, t] = timeInterleaved([peer, c], n, rounds, warmup);
+    return { ...t, peerMTestsPerS: p.mTestsPerS, ratio: p.medianMs / t.medianMs };
+  });
+}

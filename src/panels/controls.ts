@@ -5,7 +5,7 @@
 
 import { SPHERE_CORES, SPHERE_METHODS, TRIANGLE_CORES, TRIANGLE_METHODS } from '../math';
 import { COORD_LIMIT, parseNumber } from '../state/hash';
-import { applyPreset, PRESETS } from '../state/presets';
+import { applyHardCase, applyPreset, HARD_CASES, PRESETS } from '../state/presets';
 import type { AppState, PointKey } from '../state/state';
 import { h, setText, toggleClass } from './dom';
 import { formatNumber, fullValue } from './format';
@@ -108,6 +108,7 @@ export class Controls {
   readonly toolbar: HTMLElement;
   readonly values: HTMLElement;
   readonly presets: HTMLElement;
+  readonly hardCases: HTMLElement;
   private readonly inputs = new Map<keyof AppState, HTMLInputElement | HTMLSelectElement>();
   private readonly valueButtons = new Map<EditKey, HTMLButtonElement>();
   private readonly editor: HTMLFormElement;
@@ -133,6 +134,31 @@ export class Controls {
       });
       this.presets.append(b);
     }
+
+    const caseNote = h('p', { class: 'hint hard-note', 'aria-live': 'polite' });
+    const caseButtons = h('div', { class: 'presets hard', role: 'group', 'aria-label': 'Hard cases' });
+    for (const c of HARD_CASES) {
+      const b = h('button', { type: 'button', 'data-hard-case': c.id, title: c.note }, c.label);
+      b.addEventListener('click', () => {
+        applyHardCase(this.state, c);
+        setText(caseNote, c.note);
+        this.cb.onPreset();
+        this.cb.onChange(true);
+      });
+      caseButtons.append(b);
+    }
+    this.hardCases = h(
+      'section',
+      { class: 'panel', 'data-panel': 'hard-cases', 'aria-labelledby': 'hard-title' },
+      h('h2', { id: 'hard-title' }, 'Hard cases'),
+      h(
+        'p',
+        { class: 'hint' },
+        'One click loads a case where precision matters, with the method and precision that show it. Then switch methods and watch the verdict and the ulps.',
+      ),
+      caseButtons,
+      caseNote,
+    );
 
     // The value editor: one form reused for every value.
     this.editorFields = [0, 1, 2].map((i) =>

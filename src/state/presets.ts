@@ -162,6 +162,128 @@ export const PRESETS: Preset[] = [
   },
 ];
 
+/** A hard case: a preset that also picks the method, precision and view that show the failure. */
+export interface HardCase extends Preset {
+  sphereMethod?: AppState['sphereMethod'];
+  triangleMethod?: AppState['triangleMethod'];
+  precision: AppState['precision'];
+  view: AppState['view'];
+}
+
+const FAR_TRI = { a: [40, 40, 40] as V, b: [41, 40, 40] as V, c: [40, 41, 40] as V };
+const FAR_SPHERE: V = [40, 40, 40];
+
+/**
+ * The hard-case gallery: one click loads a representative of each family
+ * (src/bench/hardcases.ts), so the class sees the textbook formula fail and
+ * the stable one hold; the live ulps readout shows by how much.
+ */
+export const HARD_CASES: HardCase[] = [
+  {
+    id: 'hc-tiny-far-32',
+    label: 'Tiny far sphere, float32',
+    note: 'In float32, C = |f|² − R² rounds to |f|²: the textbook discriminant is 0, a graze through the middle. Switch to stable.',
+    e: [0, 0, 0],
+    d: [0, 0, 1],
+    center: [0, 0, 1000],
+    radius: 0.01,
+    ...FAR_TRI,
+    sphereMethod: 'textbook',
+    precision: 'float32',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-tiny-far-64',
+    label: 'Tiny far sphere, float64',
+    note: 'Distance/R = 1e8: B² and 4AC agree in all 53 bits; textbook finds B² − 4AC = 0.',
+    e: [0, 0, 0],
+    d: [0, 0, 1],
+    center: [0, 0, 1e8],
+    radius: 1,
+    ...FAR_TRI,
+    sphereMethod: 'textbook',
+    precision: 'float64',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-grazing',
+    label: 'Grazing ray (1 − 10⁻¹²)',
+    note: 'The ray passes 10⁻¹² inside the silhouette: t is ill-conditioned; compare stable’s and robust’s ulps.',
+    e: [-5, 0.999999999999, 0],
+    d: [1, 0, 0],
+    center: [0, 0, 0],
+    radius: 1,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float64',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-huge-near',
+    label: 'Huge sphere close by',
+    note: 'R = 1e8 and e 10⁻³ above it: C = |f|² − R² cancels; stable is off by hundreds of ulps, robust by none.',
+    e: [0, 0, 0.001],
+    d: [0.6, 0, -0.8],
+    center: [0, 0, -1e8],
+    radius: 1e8,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float64',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-offset-32',
+    label: 'Far from the origin, float32',
+    note: 'At x ≈ 1.2·10⁸ float32’s spacing is 8: e and c snap to it, and t is off by ~10⁵ float32 ulps in every method.',
+    e: [123456789.3, 0.4, 5],
+    d: [0, 0, -1],
+    center: [123456789, 0, 0],
+    radius: 1,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float32',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-near-edge',
+    label: 'Triangle: two ulps outside an edge',
+    note: 'e.x is 2 ulps past 0.5: exactly, β + γ = 1 + 7·10⁻¹⁷, a miss; cramer and Möller–Trumbore round it to 1 and hit; watertight misses.',
+    e: [0.5000000000000002, 0.5, 1],
+    d: [0, 0, -1],
+    center: FAR_SPHERE,
+    radius: 1,
+    a: [-1, -1, -3],
+    b: [2, -1, -3],
+    c: [-1, 2, -3],
+    triangleMethod: 'cramer',
+    precision: 'float64',
+    view: 'triangle',
+  },
+  {
+    id: 'hc-parallel',
+    label: 'Triangle: nearly parallel ray',
+    note: 'The ray meets the plane at 10⁻⁹ rad: tPlane is huge and still right.',
+    e: [-3, 0, -2.999999997],
+    d: [1, 0, -1e-9],
+    center: FAR_SPHERE,
+    radius: 1,
+    a: [-1, -1, -3],
+    b: [2, -1, -3],
+    c: [-1, 2, -3],
+    triangleMethod: 'watertight',
+    precision: 'float64',
+    view: 'triangle',
+  },
+];
+
+export function applyHardCase(state: AppState, h: HardCase): void {
+  applyPreset(state, h);
+  if (h.sphereMethod) state.sphereMethod = h.sphereMethod;
+  if (h.triangleMethod) state.triangleMethod = h.triangleMethod;
+  state.precision = h.precision;
+  state.view = h.view;
+}
+
 export function applyPreset(state: AppState, p: Preset): void {
   const put = (k: 'e' | 'd' | 'center' | 'a' | 'b' | 'c', v: [number, number, number] | undefined) => {
     if (!v) return;

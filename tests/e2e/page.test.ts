@@ -208,7 +208,7 @@ describe('the page', () => {
     await page.close();
   });
 
-  test('every preset shows the math module’s numbers', async () => {
+  test('every preset and every hard case shows the math module’s numbers', async () => {
     const { page } = await openPage(browser, base);
     const ids = await page.$$eval('[data-preset]', (els) => els.map((e) => e.getAttribute('data-preset')!));
     expect(ids.length).toBeGreaterThanOrEqual(12);
@@ -217,6 +217,48 @@ describe('the page', () => {
       await settle(page);
       await expectPanelsMatchMath(page);
     }
+    const hard = await page.$$eval('[data-hard-case]', (els) => els.map((e) => e.getAttribute('data-hard-case')!));
+    expect(hard.length).toBeGreaterThanOrEqual(7);
+    for (const id of hard) {
+      await page.click(`[data-hard-case="${id}"]`);
+      await settle(page);
+      await expectPanelsMatchMath(page);
+    }
+    // the gallery's float32 tiny far sphere: textbook's discriminant is 0 and t is >100 float32 ulps off
+    await page.click('[data-hard-case="hc-tiny-far-32"]');
+    await settle(page);
+    expect(await page.getAttribute('[data-panel="sphere"] [data-quantity="discriminant"]', 'data-value')).toBe('0');
+    expect(
+      Number(await page.getAttribute('[data-panel="sphere"] [data-quantity="tErrorUlps"]', 'data-value')),
+    ).toBeGreaterThan(100);
+    // the near-edge case: cramer hits where exact misses, and the panel says so
+    await page.click('[data-hard-case="hc-near-edge"]');
+    await settle(page);
+    expect(await page.textContent('[data-panel="triangle"] .err-note')).toMatch(/exact misses/);
+    await page.close();
+  });
+
+  test('Speed vs error runs the harness in a worker: progress, then the plot and a row per method', async () => {
+    const { page, log } = await openPage(browser, base);
+    // nothing of the benchmark is loaded until asked for
+    const before = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name));
+    expect(before.some((n) => /worker/.test(n))).toBe(false);
+    await page.click('[data-action="run-bench"]');
+    // the page stays responsive while it runs: a preset click is answered at once
+    await page.click('[data-preset="miss"]');
+    await settle(page);
+    expect(await page.textContent('[data-panel="sphere"] .case')).toMatch(/Miss/);
+    await page.waitForSelector('.speed-plot', { timeout: 120_000 });
+    const rows = await page.$$eval('.speed-table tbody tr', (trs) => trs.map((tr) => tr.getAttribute('data-entry')));
+    expect(rows).toContain('sphere three.js Ray');
+    expect(rows).toContain('sphere robust float64');
+    expect(rows).toContain('triangle watertight float32');
+    expect(rows.length).toBe(6 + 7);
+    // robust: no wrong verdict on the sphere hard cases
+    const robust = await page.textContent('[data-entry="sphere robust float64"] td:nth-child(4)');
+    expect(robust).toMatch(/^0 \//);
+    await page.locator('[data-panel="speed"]').screenshot({ path: 'test-results/speed-vs-error.png' });
+    expect(log.errors).toEqual([]);
     await page.close();
   });
 

@@ -1,0 +1,145 @@
+// The speed-against-error report: for every method × precision, M tests/s on
+// the ordinary scene and the error figures on each hard-case family, beside
+// three.js's Ray measured on the same data. Renders the table (Markdown) and
+// the scatter (SVG, log axes, Pareto front marked). Pure: no DOM, no node.
+
+import type { FamilyStats } from './hardcases';
+
+export interface Entry {
+  /** e.g. "stable float64", "three.js Ray" */
+  name: string;
+  kind: 'sphere' | 'triangle';
+  mTestsPerS: number;
+  /** ratio to three.js's test in the same run */
+  ratio: number;
+  families: FamilyStats[];
+}
+
+/** The error summary a point is plotted with: misclassifications (and cracks) over all families, per case. */
+export function errorRate(e: Entry): number {
+  let bad = 0,
+    cases = 0;
+  for (const f of e.families) {
+    bad += f.misclassified + f.cracks;
+    cases += f.cases;
+  }
+  return cases ? bad / cases : NaN;
+}
+
+/** The worst t error in ulps over all families (NaN-free). */
+export function worstUlps(e: Entry): number {
+  let w = 0;
+  for (const f of e.families) if (Number.isFinite(f.ulpMax)) w = Math.max(w, f.ulpMax);
+  return w;
+}
+
+const fmt = (x: number) =>
+  !Number.isFinite(x)
+    ? '—'
+    : x >= 1e6
+      ? x.toExponential(1)
+      : x >= 100
+        ? x.toFixed(0)
+        : String(Number(x.toPrecision(3)));
+
+export function markdown(entries: Entry[], header: string): string {
+  const lines = [header, ''];
+  for (const kind of ['sphere', 'triangle'] as const) {
+    const es = entries.filter((e) => e.kind === kind);
+    if (!es.length) continue;
+    const fams = es[0].families.map((f) => f.family);
+    lines.push(`### ${kind === 'sphere' ? 'Spheres' : 'Triangles'}`, '');
+    lines.push(
+      `| method | M tests/s | × three.js | wrong verdicts | ${fams.map((f) => `${f}: wrong / ulps p99 / max`).join(' | ')} |`,
+      `|---|---:|---:|---:|${fams.map(() => '---:').join('|')}|`,
+    );
+    for (const e of es) {
+      const cells = e.families.map(
+        (f) => `${f.misclassified}${f.cracks ? ` (${f.cracks} cracks)` : ''} / ${fmt(f.ulpP99)} / ${fmt(f.ulpMax)}`,
+      );
+      lines.push(
+        `| ${e.name} | ${fmt(e.mTestsPerS)} | ${e.ratio.toFixed(2)} | ${(100 * errorRate(e)).toFixed(2)}% | ${cells.join(' | ')} |`,
+      );
+    }
+    lines.push('');
+  }
+  return lines.join('\n');
+}
+
+/** Entries on the Pareto front: no other entry is both at least as fast and at most as wrong, and better in one. */
+export function pareto(es: Entry[]): Set<Entry> {
+  const front = new Set<Entry>();
+  for (const a of es) {
+    const ea = errorRate(a);
+    const dominated = es.some((b) => {
+      const eb = errorRate(b);
+      return b !== a && b.mTestsPerS >= a.mTestsPerS && eb <= ea && (b.mTestsPerS > a.mTestsPerS || eb < ea);
+    });
+    if (!dominated) front.add(a);
+  }
+  return front;
+}
+
+const esc = (s: string) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+
+/** Speed (x, log) against the wrong-verdict rate (y, log, floored at 1e-4), one panel per primitive. */
+export function svg(entries: Entry[], title: string): string {
+  const W = 980,
+    H = 420,
+    pad = 64,
+    gap = 80;
+  const pw = (W - 2 * pad - gap) / 2,
+    ph = H - 2 * pad;
+  const out: string[] = [
+    `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" font-family="system-ui, sans-serif" font-size="11">`,
+    `<rect width="${W}" height="${H}" fill="#fff"/>`,
+    `<text x="${W / 2}" y="20" text-anchor="middle" font-size="14" font-weight="600">${esc(title)}</text>`,
+  ];
+  (['sphere', 'triangle'] as const).forEach((kind, k) => {
+    const es = entries.filter((e) => e.kind === kind);
+    const x0 = pad + k * (pw + gap),
+      y0 = pad;
+    const speeds = es.map((e) => e.mTestsPerS).filter((v) => v > 0);
+    const sMin = Math.min(...speeds) / 1.5,
+      sMax = Math.max(...speeds) * 1.5;
+    const floor = 1e-4;
+    const X = (v: number) => x0 + ((Math.log10(v) - Math.log10(sMin)) / (Math.log10(sMax) - Math.log10(sMin))) * pw;
+    const Y = (r: number) =>
+      y0 + ph - ((Math.log10(Math.max(r, floor)) - Math.log10(floor)) / (0 - Math.log10(floor))) * ph;
+    out.push(`<rect x="${x0}" y="${y0}" width="${pw}" height="${ph}" fill="none" stroke="#999"/>`);
+    out.push(
+      `<text x="${x0 + pw / 2}" y="${y0 - 8}" text-anchor="middle" font-weight="600">${kind === 'sphere' ? 'Spheres' : 'Triangles'}</text>`,
+    );
+    out.push(`<text x="${x0 + pw / 2}" y="${y0 + ph + 32}" text-anchor="middle">M tests/s (log)</text>`);
+    out.push(
+      `<text x="${x0 - 44}" y="${y0 + ph / 2}" text-anchor="middle" transform="rotate(-90 ${x0 - 44} ${y0 + ph / 2})">wrong verdicts (log)</text>`,
+    );
+    for (const r of [1e-4, 1e-3, 1e-2, 1e-1, 1]) {
+      out.push(`<line x1="${x0}" x2="${x0 + pw}" y1="${Y(r)}" y2="${Y(r)}" stroke="#eee"/>`);
+      out.push(`<text x="${x0 - 4}" y="${Y(r) + 3}" text-anchor="end">${r === 1e-4 ? '≤1e-4' : r}</text>`);
+    }
+    for (let p = Math.ceil(Math.log10(sMin)); p <= Math.floor(Math.log10(sMax)); p++)
+      out.push(`<text x="${X(10 ** p)}" y="${y0 + ph + 14}" text-anchor="middle">${10 ** p}</text>`);
+    const front = [...pareto(es)].sort((a, b) => a.mTestsPerS - b.mTestsPerS);
+    if (front.length > 1)
+      out.push(
+        `<polyline fill="none" stroke="#d55e00" stroke-dasharray="4 3" points="${front.map((e) => `${X(e.mTestsPerS)},${Y(errorRate(e))}`).join(' ')}"/>`,
+      );
+    es.forEach((e, idx) => {
+      const x = X(e.mTestsPerS),
+        y = Y(errorRate(e));
+      const peer = e.name.startsWith('three.js');
+      const onFront = front.includes(e);
+      out.push(
+        `<circle cx="${x}" cy="${y}" r="5" fill="${peer ? '#cc79a7' : e.name.includes('float32') ? '#e69f00' : '#0072b2'}" stroke="${onFront ? '#d55e00' : 'none'}" stroke-width="2"/>`,
+      );
+      // alternate labels above and below, so neighbours do not overprint
+      out.push(`<text x="${x + 7}" y="${idx % 2 ? y + 15 : y - 7}">${esc(e.name)}</text>`);
+    });
+  });
+  out.push(
+    `<text x="${pad}" y="${H - 8}" fill="#555">blue: float64 · orange: float32 · pink: three.js's Ray · ringed and joined: the Pareto front</text>`,
+  );
+  out.push('</svg>');
+  return out.join('\n');
+}

@@ -1,0 +1,124 @@
+// "Speed vs error": runs the benchmark's harness in a Web Worker in the
+// reader's browser (loaded only when asked for), shows progress while the page
+// stays responsive, then the scatter and the table. The SVG comes from
+// src/bench/report.ts and is shown as an image (a data: URL), never as markup.
+
+import type { Entry } from '../bench/report';
+import { h, setText } from './dom';
+
+export class SpeedPanel {
+  readonly el: HTMLElement;
+  private readonly status: HTMLElement;
+  private readonly bar: HTMLProgressElement;
+  private readonly result: HTMLElement;
+  private readonly runBtn: HTMLButtonElement;
+  private worker: Worker | null = null;
+
+  constructor() {
+    this.runBtn = h('button', { type: 'button', 'data-action': 'run-bench' }, 'Run in this browser');
+    this.status = h('p', { class: 'hint', role: 'status' });
+    this.bar = h('progress', { max: 6, value: 0, class: 'hidden', 'aria-label': 'Benchmark progress' });
+    this.result = h('div', { class: 'speed-result' });
+    this.runBtn.addEventListener('click', () => void this.run());
+    this.el = h(
+      'section',
+      { class: 'panel', 'data-panel': 'speed', 'aria-labelledby': 'speed-title' },
+      h('h2', { id: 'speed-title' }, 'Speed vs error'),
+      h(
+        'p',
+        { class: 'hint' },
+        'Every method × precision: tests per second on ordinary rays, and wrong verdicts on the hard cases, beside three.js’s Ray — measured here, in a worker.',
+      ),
+      this.runBtn,
+      this.bar,
+      this.status,
+      this.result,
+    );
+  }
+
+  private async run(): Promise<void> {
+    this.runBtn.disabled = true;
+    this.bar.classList.remove('hidden');
+    this.bar.value = 0;
+    setText(this.status, 'Loading the benchmark…');
+    this.result.replaceChildren();
+    try {
+      const { default: BenchWorker } = await import('../bench/worker?worker&inline');
+      this.worker?.terminate();
+      const w = (this.worker = new BenchWorker());
+      w.onmessage = (ev: MessageEvent) => {
+        const m = ev.data as
+          | { type: 'progress'; done: number; total: number; label: string }
+          | { type: 'done'; entries: Entry[]; svg: string; header: string }
+          | { type: 'error'; message: string };
+        if (m.type === 'progress') {
+          this.bar.max = m.total;
+          this.bar.value = m.done;
+          setText(this.status, `${m.label}…`);
+        } else if (m.type === 'done') {
+          this.show(m.entries, m.svg, m.header);
+          w.terminate();
+          this.worker = null;
+        } else {
+          setText(this.status, `The benchmark failed: ${m.message}`);
+          this.runBtn.disabled = false;
+        }
+      };
+      w.postMessage({ type: 'run' });
+    } catch (err) {
+      setText(this.status, `The benchmark could not start: ${String((err as Error)?.message ?? err)}`);
+      this.runBtn.disabled = false;
+    }
+  }
+
+  private show(entries: Entry[], svg: string, header: string): void {
+    this.bar.classList.add('hidden');
+    this.runBtn.disabled = false;
+    setText(this.status, header);
+    const img = h('img', {
+      class: 'speed-plot',
+      alt: 'Scatter plot: speed (M tests/s, log) against the rate of wrong verdicts on the hard cases (log), one point per method and precision, the Pareto front joined',
+      src: 'data:image/svg+xml;charset=utf-8,' + encodeURIComponent(svg),
+    });
+    const table = h('table', { class: 'speed-table' });
+    table.append(
+      h(
+        'thead',
+        {},
+        h(
+          'tr',
+          {},
+          h('th', {}, 'method'),
+          h('th', {}, 'M tests/s'),
+          h('th', {}, '× three.js'),
+          h('th', {}, 'wrong / cases'),
+          h('th', {}, 'worst t ulps'),
+        ),
+      ),
+    );
+    const body = h('tbody');
+    for (const e of entries) {
+      let bad = 0,
+        cases = 0,
+        worst = 0;
+      for (const f of e.families) {
+        bad += f.misclassified + f.cracks;
+        cases += f.cases;
+        if (Number.isFinite(f.ulpMax)) worst = Math.max(worst, f.ulpMax);
+      }
+      body.append(
+        h(
+          'tr',
+          { 'data-entry': `${e.kind} ${e.name}` },
+          h('td', {}, `${e.kind === 'sphere' ? '○' : '△'} ${e.name}`),
+          h('td', {}, e.mTestsPerS.toFixed(1)),
+          h('td', {}, e.ratio.toFixed(2)),
+          h('td', {}, `${bad} / ${cases}`),
+          h('td', {}, worst >= 1e6 ? worst.toExponential(1) : String(worst)),
+        ),
+      );
+    }
+    table.append(body);
+    this.result.replaceChildren(img, table);
+  }
+}
