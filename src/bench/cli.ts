@@ -7,17 +7,10 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { intersectSpheres, intersectTriangles, type Precision } from '../math';
-import {
-  makePeerData,
-  peerSpheres,
-  peerSphereTs,
-  peerTriangles,
-  peerTriangleTs,
-  THREE_REVISION,
-} from '../scene/threePeer';
-import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
-import { median, timePairs, type PairTiming } from './harness';
-import { markdown, svg, type Entry } from './report';
+import { makePeerData, peerSpheres, peerTriangles, THREE_REVISION } from '../scene/threePeer';
+import { buildEntries, label, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS, type Contender } from './entries';
+import { timePairs, type PairTiming } from './harness';
+import { markdown, svg } from './report';
 import { makeScene } from './scene';
 
 const n = Number(process.env.BENCH_N ?? 65536);
@@ -27,19 +20,9 @@ const out = new Float64Array(n);
 const peer = makePeerData(scene.sphereRays, scene.spheres, new Float64Array(0));
 const peerT = makePeerData(scene.triangleRays, new Float64Array(0), scene.triangles);
 
-type M = { method: string; precision: Precision };
-const sphereMethods: M[] = [
-  { method: 'textbook', precision: 'float64' },
-  { method: 'stable', precision: 'float64' },
-  { method: 'robust', precision: 'float64' },
-  { method: 'textbook', precision: 'float32' },
-  { method: 'stable', precision: 'float32' },
-];
-const triangleMethods: M[] = ['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
-  { method, precision: 'float64' as Precision },
-  { method, precision: 'float32' as Precision },
-]);
-const label = (m: M) => `${m.method} ${m.precision}`;
+type M = Contender;
+const sphereMethods = SPHERE_CONTENDERS;
+const triangleMethods = TRIANGLE_CONTENDERS;
 
 // Each kernel is timed against three.js's Ray in a pair of its own, in a fresh
 // node process: what ran before changes the JIT's choices and the peer's cache
@@ -97,50 +80,7 @@ const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
 const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
 
 // Errors on the hard cases.
-const sf = sphereFamilies(400);
-const tf = triangleFamilies(400);
-const entries: Entry[] = [];
-
-entries.push({
-  name: 'three.js Ray',
-  kind: 'sphere',
-  mTestsPerS: median(sphereTimes.map((t) => t.peerMTestsPerS)),
-  ratio: 1,
-  families: sf.map((f) => {
-    const ts = new Float64Array(f.exact.length);
-    peerSphereTs(f.rays, f.spheres, ts);
-    return compare(f, ts, 'three.js', 'float64');
-  }),
-});
-sphereMethods.forEach((m, k) =>
-  entries.push({
-    name: label(m),
-    kind: 'sphere',
-    mTestsPerS: sphereTimes[k].mTestsPerS,
-    ratio: sphereTimes[k].ratio,
-    families: sf.map((f) => measure(f, m.method, m.precision)),
-  }),
-);
-entries.push({
-  name: 'three.js Ray',
-  kind: 'triangle',
-  mTestsPerS: median(triangleTimes.map((t) => t.peerMTestsPerS)),
-  ratio: 1,
-  families: tf.map((f) => {
-    const ts = new Float64Array(f.exact.length);
-    peerTriangleTs(f.rays, f.triangles, ts);
-    return compare(f, ts, 'three.js', 'float64');
-  }),
-});
-triangleMethods.forEach((m, k) =>
-  entries.push({
-    name: label(m),
-    kind: 'triangle',
-    mTestsPerS: triangleTimes[k].mTestsPerS,
-    ratio: triangleTimes[k].ratio,
-    families: tf.map((f) => measure(f, m.method, m.precision)),
-  }),
-);
+const entries = buildEntries(sphereTimes, triangleTimes, 400);
 
 const cpu = cpus()[0]?.model ?? 'unknown CPU';
 const header = [

@@ -4,30 +4,19 @@
 // in; { type: 'progress', done, total, label } and { type: 'done', entries,
 // svg, header } out.
 import { intersectSpheres, intersectTriangles, type Precision } from '../math';
-import { makePeerData, peerSpheres, peerSphereTs, peerTriangles, peerTriangleTs } from '../scene/threePeer';
-import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
-import { median, timePairs } from './harness';
-import { svg, type Entry } from './report';
+import { makePeerData, peerSpheres, peerTriangles } from '../scene/threePeer';
+import { buildEntries, label, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS } from './entries';
+import { timePairs } from './harness';
+import { svg } from './report';
 import { makeScene } from './scene';
 
-type M = { method: string; precision: Precision };
-const SPHERE: M[] = [
-  { method: 'textbook', precision: 'float64' },
-  { method: 'stable', precision: 'float64' },
-  { method: 'robust', precision: 'float64' },
-  { method: 'textbook', precision: 'float32' },
-  { method: 'stable', precision: 'float32' },
-];
-const TRIANGLE: M[] = ['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
-  { method, precision: 'float64' as Precision },
-  { method, precision: 'float32' as Precision },
-]);
-const label = (m: M) => `${m.method} ${m.precision}`;
+const SPHERE = SPHERE_CONTENDERS;
+const TRIANGLE = TRIANGLE_CONTENDERS;
 
 const post = (m: unknown) => (self as unknown as { postMessage(m: unknown): void }).postMessage(m);
 
 function run(n: number, rounds: number, cases: number): void {
-  const total = 6;
+  const total = 5;
   let done = 0;
   const step = (l: string) => post({ type: 'progress', done: done++, total, label: l });
   step('making the ordinary scene');
@@ -68,51 +57,8 @@ function run(n: number, rounds: number, cases: number): void {
     rounds,
     5,
   );
-  step('the sphere hard cases against exact');
-  const sf = sphereFamilies(cases);
-  const entries: Entry[] = [];
-  entries.push({
-    name: 'three.js Ray',
-    kind: 'sphere',
-    mTestsPerS: median(st.map((t) => t.peerMTestsPerS)),
-    ratio: 1,
-    families: sf.map((f) => {
-      const ts = new Float64Array(f.exact.length);
-      peerSphereTs(f.rays, f.spheres, ts);
-      return compare(f, ts, 'three.js', 'float64');
-    }),
-  });
-  SPHERE.forEach((m, k) =>
-    entries.push({
-      name: label(m),
-      kind: 'sphere',
-      mTestsPerS: st[k].mTestsPerS,
-      ratio: st[k].ratio,
-      families: sf.map((f) => measure(f, m.method, m.precision)),
-    }),
-  );
-  step('the triangle hard cases against exact');
-  const tf = triangleFamilies(cases);
-  entries.push({
-    name: 'three.js Ray',
-    kind: 'triangle',
-    mTestsPerS: median(tt.map((t) => t.peerMTestsPerS)),
-    ratio: 1,
-    families: tf.map((f) => {
-      const ts = new Float64Array(f.exact.length);
-      peerTriangleTs(f.rays, f.triangles, ts);
-      return compare(f, ts, 'three.js', 'float64');
-    }),
-  });
-  TRIANGLE.forEach((m, k) =>
-    entries.push({
-      name: label(m),
-      kind: 'triangle',
-      mTestsPerS: tt[k].mTestsPerS,
-      ratio: tt[k].ratio,
-      families: tf.map((f) => measure(f, m.method, m.precision)),
-    }),
-  );
+  step('the hard cases against exact');
+  const entries = buildEntries(st, tt, cases);
   step('drawing');
   const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family.`;
   post({ type: 'done', entries, svg: svg(entries, 'speed against wrong verdicts, measured in this browser'), header });

@@ -1,0 +1,73 @@
+// What the CLI and the page's worker share: the contestants (every method ×
+// precision with a kernel) and turning timings into report entries with the
+// hard-case error figures, three.js included.
+import type { Precision } from '../math';
+import { peerSphereTs, peerTriangleTs } from '../scene/threePeer';
+import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
+import { median, type PairTiming } from './harness';
+import type { Entry } from './report';
+
+export type Contender = { method: string; precision: Precision };
+
+export const SPHERE_CONTENDERS: Contender[] = [
+  { method: 'textbook', precision: 'float64' },
+  { method: 'stable', precision: 'float64' },
+  { method: 'robust', precision: 'float64' },
+  { method: 'textbook', precision: 'float32' },
+  { method: 'stable', precision: 'float32' },
+];
+
+export const TRIANGLE_CONTENDERS: Contender[] = ['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
+  { method, precision: 'float64' as Precision },
+  { method, precision: 'float32' as Precision },
+]);
+
+export const label = (m: Contender) => `${m.method} ${m.precision}`;
+
+/** Report entries: three.js first, then each contender, timings in contender order. */
+export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTiming[], cases: number): Entry[] {
+  const sf = sphereFamilies(cases);
+  const tf = triangleFamilies(cases);
+  const entries: Entry[] = [];
+  entries.push({
+    name: 'three.js Ray',
+    kind: 'sphere',
+    mTestsPerS: median(sphereTimes.map((t) => t.peerMTestsPerS)),
+    ratio: 1,
+    families: sf.map((f) => {
+      const ts = new Float64Array(f.exact.length);
+      peerSphereTs(f.rays, f.spheres, ts);
+      return compare(f, ts, 'three.js', 'float64');
+    }),
+  });
+  SPHERE_CONTENDERS.forEach((m, k) =>
+    entries.push({
+      name: label(m),
+      kind: 'sphere',
+      mTestsPerS: sphereTimes[k].mTestsPerS,
+      ratio: sphereTimes[k].ratio,
+      families: sf.map((f) => measure(f, m.method, m.precision)),
+    }),
+  );
+  entries.push({
+    name: 'three.js Ray',
+    kind: 'triangle',
+    mTestsPerS: median(triangleTimes.map((t) => t.peerMTestsPerS)),
+    ratio: 1,
+    families: tf.map((f) => {
+      const ts = new Float64Array(f.exact.length);
+      peerTriangleTs(f.rays, f.triangles, ts);
+      return compare(f, ts, 'three.js', 'float64');
+    }),
+  });
+  TRIANGLE_CONTENDERS.forEach((m, k) =>
+    entries.push({
+      name: label(m),
+      kind: 'triangle',
+      mTestsPerS: triangleTimes[k].mTestsPerS,
+      ratio: triangleTimes[k].ratio,
+      families: tf.map((f) => measure(f, m.method, m.precision)),
+    }),
+  );
+  return entries;
+}
