@@ -9,6 +9,7 @@
 // rounding or two better than this and no worse.
 
 import { bit } from './bits';
+import { clearCramer, fillCommon } from './triangle';
 import type { SphereSteps, TriangleSteps } from './types';
 import { F32_RANGE, NOT_FINITE, OK, BAD_RADIUS, ZERO_DIRECTION, DEGENERATE } from './validate';
 
@@ -171,25 +172,6 @@ export function sphereStable32(
   return hits;
 }
 
-function fill(
-  s: TriangleSteps,
-  beta: number,
-  gamma: number,
-  alpha: number,
-  tPlane: number,
-  det: number,
-  front: boolean,
-  culled: boolean,
-) {
-  s.beta = beta + 0;
-  s.gamma = gamma + 0;
-  s.alpha = alpha + 0;
-  s.tPlane = tPlane + 0;
-  s.det = det;
-  s.frontFace = front;
-  s.culled = culled;
-}
-
 /** Shirley's Cramer's rule in float32 (entries a..l and M rounded as a shader would). */
 export function triangleCramer32(
   rays: Float64Array,
@@ -231,7 +213,7 @@ export function triangleCramer32(
     const t = r(-r(r(r(f * akjb) + r(e * jcal)) + r(d * blkc)) * invM);
     const culled = cull && M > 0;
     if (s !== undefined) {
-      fill(s, beta, gamma, r(r(1 - beta) - gamma), t, M, M < 0, culled);
+      fillCommon(s, beta, gamma, r(r(1 - beta) - gamma), t, M, M < 0, culled);
       s.a = a;
       s.b = b;
       s.c = c;
@@ -299,8 +281,8 @@ export function triangleMollerTrumbore32(
     const t = r(r(r(r(e2x * qx) + r(e2y * qy)) + r(e2z * qz)) * inv);
     const culled = cull && det < 0;
     if (s !== undefined) {
-      fill(s, beta, gamma, r(r(1 - beta) - gamma), t, det, det > 0, culled);
-      s.a = s.b = s.c = s.d = s.e = s.f = s.g = s.h = s.i = s.j = s.k = s.l = s.M = NaN;
+      fillCommon(s, beta, gamma, r(r(1 - beta) - gamma), t, det, det > 0, culled);
+      clearCramer(s);
     }
     const inside =
       bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(r(beta + gamma) <= 1) & bit(t >= tMin) & bit(t <= tMax);
@@ -394,8 +376,8 @@ export function triangleWatertight32(
     const t = r(T * inv);
     const culled = cull && det < 0;
     if (s !== undefined) {
-      fill(s, r(V32 * inv), r(W32 * inv), r(U32 * inv), t, det, det > 0, culled);
-      s.a = s.b = s.c = s.d = s.e = s.f = s.g = s.h = s.i = s.j = s.k = s.l = s.M = NaN;
+      fillCommon(s, r(V32 * inv), r(W32 * inv), r(U32 * inv), t, det, det > 0, culled);
+      clearCramer(s);
     }
     const inside = (outside ^ 1) & bit(!culled) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;

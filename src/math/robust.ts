@@ -32,9 +32,6 @@ const U2 = u * u;
 /** Magnitudes where the relative bounds hold: no underflow or overflow in squares and products. */
 const tame = (x: number) => x === 0 || (Math.abs(x) > 1e-100 && Math.abs(x) < 1e100);
 
-/** How each ray was decided, for the page and the report (0: double, 1: double-double, 2: exact). */
-export const ROBUST_TIER = new Uint8Array(1);
-
 /** The current ray's double-double coefficients, for refine() (module scratch: no closure per ray). */
 const R = { Ah: 0, Al: 0, hh: 0, hl: 0, Ch: 0, Cl: 0, A: 0, h: 0, hAbs: 0, cAbs: 0, tMin: 0, tMax: 0, certain: true };
 
@@ -107,7 +104,7 @@ export function sphereRobust(
     const tameAll = tame(A) && tame(ff) && tame(r * r) && tame(h) && tame(fl);
     const lineCertain = ok && tameAll && Math.abs(r - l) > G24 * (fl + r);
     let t = Infinity;
-    let tier = 0;
+    let toExact = false;
     let t0 = NaN,
       t1 = NaN;
     if (!ok) {
@@ -185,12 +182,11 @@ export function sphereRobust(
       t0 = refine(lo0);
       t1 = refine(hi0);
       if (R.certain) {
-        tier = 1;
         if (t0 >= tMin && t0 <= tMax) t = t0;
         else if (t1 >= tMin && t1 <= tMax) t = t1;
-      } else tier = 2;
-    } else tier = 2;
-    if (tier === 2) {
+      } else toExact = true;
+    } else toExact = true;
+    if (toExact) {
       // Tier 3: exact (fills the steps with exact's numbers).
       t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
     } else if (s !== undefined) {
@@ -202,7 +198,6 @@ export function sphereRobust(
       s.t0 = t0;
       s.t1 = t1;
     }
-    ROBUST_TIER[0] = tier;
     out[k] = t;
     if (t !== Infinity) hits++;
   }

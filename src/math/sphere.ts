@@ -12,18 +12,8 @@
 // hits only (a miss is +Infinity either way), with the same test the trace
 // uses to say why.
 
+import { bit, select } from './bits';
 import type { SphereSteps } from './types';
-
-// Branch-free choice between two doubles: SEL[flag] with flag 0 or 1, after
-// writing both. A hit or miss is a coin toss on the benchmark's scene, and a
-// mispredicted branch costs more than the whole intersection (measured: the
-// same loop ran 2× faster on data sorted so that hits came first), so the
-// kernels decide with comparisons turned into 0/1 and these two slots.
-// V8 compiles `(a < b) | 0` to a flag, not a jump.
-const SEL = new Float64Array(2);
-
-/** A comparison as 0 or 1 (`| 0` converts the boolean without a branch). */
-const bit = (b: boolean): number => (b as unknown as number) | 0;
 
 /**
  * The validity test of validate.ts (sphereInputCode === OK) as 0/1 without
@@ -93,9 +83,8 @@ export function sphereTextbook(
     const t0 = (-B - sq) * inv2A;
     const t1 = (-B + sq) * inv2A;
     // The nearest root in [tMin, tMax]: t0 if it is ≥ tMin, else t1.
-    SEL[0] = t1;
-    SEL[1] = t0;
-    const t = SEL[bit(t0 >= tMin)];
+    // Branch-free (bits.ts): a hit is a coin toss on the benchmark's scene.
+    const t = select(bit(t0 >= tMin), t0, t1);
     const hit =
       bit(t >= tMin) &
       bit(t <= tMax) &
@@ -109,9 +98,7 @@ export function sphereTextbook(
       s.t0 = t0;
       s.t1 = t1;
     }
-    SEL[0] = Infinity;
-    SEL[1] = t;
-    out[k] = SEL[hit];
+    out[k] = select(hit, t, Infinity);
     hits += hit;
   }
   return hits;

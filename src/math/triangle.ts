@@ -38,7 +38,7 @@ function valid(x: Float64Array, i: number, p: Float64Array, j: number): boolean 
 }
 
 /** Writes the quantities every method shares and clears Shirley's entries. */
-function fillCommon(
+export function fillCommon(
   s: TriangleSteps,
   beta: number,
   gamma: number,
@@ -60,7 +60,7 @@ function fillCommon(
 }
 
 /** Sets Shirley's entries a..l and M to NaN (methods other than cramer). */
-function clearCramer(s: TriangleSteps): void {
+export function clearCramer(s: TriangleSteps): void {
   s.a = s.b = s.c = s.d = s.e = s.f = s.g = s.h = s.i = s.j = s.k = s.l = s.M = NaN;
 }
 

@@ -21,7 +21,7 @@ export interface Triangle {
   c: Vec3;
 }
 
-/** float32: inputs and every operation rounded by Math.fround (with the precision work). */
+/** float32: inputs and every operation rounded by Math.fround (float32.ts). */
 export type Precision = 'float64' | 'float32';
 export type SphereMethod = 'textbook' | 'stable' | 'robust' | 'exact';
 export type TriangleMethod = 'cramer' | 'moller-trumbore' | 'watertight' | 'robust' | 'exact';

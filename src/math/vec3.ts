@@ -58,11 +58,6 @@ export function length(v: Vec3): number {
   return Math.hypot(v.x, v.y, v.z);
 }
 
-/** True when every coordinate is a finite number. */
-export function isFiniteVec3(v: Vec3): boolean {
-  return Number.isFinite(v.x) && Number.isFinite(v.y) && Number.isFinite(v.z);
-}
-
 /** out = e + t·d, the ray's point at t; returns out. */
 export function rayPoint(out: Vec3, e: Vec3, d: Vec3, t: number): Vec3 {
   out.x = e.x + t * d.x;

@@ -15,18 +15,25 @@ import { tex } from './tex';
 export type SphereCase = 'invalid' | 'miss' | 'tangent' | 'two-hits' | 'inside' | 'behind' | 'out-of-range';
 
 /** The case in words, from the trace. */
+// The case texts, made once (sphereCase runs several times a frame).
+const SPHERE_CASES = {
+  miss: { id: 'miss', text: 'Miss: B² − 4AC < 0, so there is no real root.' },
+  tangent: { id: 'tangent', text: 'Tangent: B² − 4AC = 0, one double root — the ray grazes the sphere.' },
+  tangentBehind: { id: 'behind', text: 'Tangent, but behind the origin (t < 0).' },
+  inside: { id: 'inside', text: 'Origin inside (C < 0): t₀ < 0 < t₁, so the hit is the exit point t₁.' },
+  twoHits: { id: 'two-hits', text: 'Two hits: the ray enters at t₀ and leaves at t₁.' },
+  behind: { id: 'behind', text: 'Sphere behind: both roots are negative.' },
+  outOfRange: { id: 'out-of-range', text: 'Both roots lie outside [tMin, tMax].' },
+} as const satisfies Record<string, { id: SphereCase; text: string }>;
+
 export function sphereCase(t: SphereTrace): { id: SphereCase; text: string } {
   if (t.invalid !== undefined) return { id: 'invalid', text: `Invalid input: ${t.invalid}.` };
-  if (!(t.discriminant >= 0)) return { id: 'miss', text: 'Miss: B² − 4AC < 0, so there is no real root.' };
-  if (t.discriminant === 0)
-    return t.hit
-      ? { id: 'tangent', text: 'Tangent: B² − 4AC = 0, one double root — the ray grazes the sphere.' }
-      : { id: 'behind', text: 'Tangent, but behind the origin (t < 0).' };
-  if (t.hit && t.originInside)
-    return { id: 'inside', text: 'Origin inside (C < 0): t₀ < 0 < t₁, so the hit is the exit point t₁.' };
-  if (t.hit) return { id: 'two-hits', text: 'Two hits: the ray enters at t₀ and leaves at t₁.' };
-  if (t.t1 < 0) return { id: 'behind', text: 'Sphere behind: both roots are negative.' };
-  return { id: 'out-of-range', text: 'Both roots lie outside [tMin, tMax].' };
+  if (!(t.discriminant >= 0)) return SPHERE_CASES.miss;
+  if (t.discriminant === 0) return t.hit ? SPHERE_CASES.tangent : SPHERE_CASES.tangentBehind;
+  if (t.hit && t.originInside) return SPHERE_CASES.inside;
+  if (t.hit) return SPHERE_CASES.twoHits;
+  if (t.t1 < 0) return SPHERE_CASES.behind;
+  return SPHERE_CASES.outOfRange;
 }
 
 interface Row {

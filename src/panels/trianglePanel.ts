@@ -14,23 +14,26 @@ import { tex } from './tex';
 export type TriangleCase = 'invalid' | 'parallel' | 'inside' | 'outside' | 'culled' | 'behind';
 
 /** The case in words, from the trace. */
+// The case texts, made once (triangleCase runs several times a frame).
+const TRIANGLE_CASES = {
+  parallel: {
+    id: 'parallel',
+    text: 'Parallel: the determinant is 0 — the ray never crosses the plane (a miss, not a division by zero).',
+  },
+  front: { id: 'inside', text: 'Inside: β ≥ 0, γ ≥ 0, β + γ ≤ 1 — a hit on the front face.' },
+  back: { id: 'inside', text: 'Inside: β ≥ 0, γ ≥ 0, β + γ ≤ 1 — a hit on the back face.' },
+  culled: { id: 'culled', text: 'Back face culled: d·n > 0 and back faces are rejected.' },
+  behind: { id: 'behind', text: 'The line crosses the triangle, but outside [tMin, tMax] (behind the origin).' },
+  outside: { id: 'outside', text: 'Outside: the plane is hit, but a barycentric condition fails.' },
+} as const satisfies Record<string, { id: TriangleCase; text: string }>;
+
 export function triangleCase(t: TriangleTrace): { id: TriangleCase; text: string } {
   if (t.invalid !== undefined) return { id: 'invalid', text: `Invalid input: ${t.invalid}.` };
-  if (!Number.isFinite(t.tPlane))
-    return {
-      id: 'parallel',
-      text: 'Parallel: the determinant is 0 — the ray never crosses the plane (a miss, not a division by zero).',
-    };
-  if (t.hit)
-    return {
-      id: 'inside',
-      text: `Inside: β ≥ 0, γ ≥ 0, β + γ ≤ 1 — a hit on the ${t.frontFace ? 'front' : 'back'} face.`,
-    };
-  if (t.culled) return { id: 'culled', text: 'Back face culled: d·n > 0 and back faces are rejected.' };
+  if (!Number.isFinite(t.tPlane)) return TRIANGLE_CASES.parallel;
+  if (t.hit) return t.frontFace ? TRIANGLE_CASES.front : TRIANGLE_CASES.back;
+  if (t.culled) return TRIANGLE_CASES.culled;
   const inside = t.beta >= 0 && t.gamma >= 0 && t.beta + t.gamma <= 1;
-  if (inside)
-    return { id: 'behind', text: 'The line crosses the triangle, but outside [tMin, tMax] (behind the origin).' };
-  return { id: 'outside', text: 'Outside: the plane is hit, but a barycentric condition fails.' };
+  return inside ? TRIANGLE_CASES.behind : TRIANGLE_CASES.outside;
 }
 
 const ENTRIES = ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const;

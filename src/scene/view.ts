@@ -150,7 +150,6 @@ export class SceneView {
   private readonly rayMaterial: LineBasicMaterial;
   private readonly rayBackMaterial: LineDashedMaterial;
   private readonly grid: GridHelper;
-  private dark = false;
   private normalsShown = true;
   /** The canvas's CSS size, kept by resize(): reading clientWidth would force a layout. */
   width = 1;
@@ -261,16 +260,11 @@ export class SceneView {
 
   /** Light or dark theme colours (in place). */
   setDark(dark: boolean): void {
-    this.dark = dark;
     const ray = dark ? COLORS.rayDark : COLORS.ray;
     this.rayMaterial.color.setHex(ray);
     this.rayBackMaterial.color.setHex(ray);
     const m = this.grid.material as LineBasicMaterial;
     (m.color as Color).setHex(dark ? 0x555555 : 0xbbbbbb);
-  }
-
-  get isDark(): boolean {
-    return this.dark;
   }
 
   /**
