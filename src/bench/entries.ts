@@ -17,10 +17,13 @@ export const SPHERE_CONTENDERS: Contender[] = [
   { method: 'stable', precision: 'float32' },
 ];
 
-export const TRIANGLE_CONTENDERS: Contender[] = ['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
-  { method, precision: 'float64' as Precision },
-  { method, precision: 'float32' as Precision },
-]);
+export const TRIANGLE_CONTENDERS: Contender[] = [
+  ...['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
+    { method, precision: 'float64' as Precision },
+    { method, precision: 'float32' as Precision },
+  ]),
+  { method: 'robust', precision: 'float64' },
+];
 
 export const label = (m: Contender) => `${m.method} ${m.precision}`;
 

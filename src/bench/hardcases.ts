@@ -10,7 +10,10 @@ import {
   triangleExact,
   ulpDistance,
   ulpDistance32,
+  createTriangleTrace,
+  traceTriangle,
   type Precision,
+  type TriangleMethod,
 } from '../math';
 import { prng } from './scene';
 
@@ -379,6 +382,19 @@ export function triangleFamilies(n = 400): TriangleFamily[] {
       const e = randomDir(rnd).map((x, j) => p[j] + 6 * x);
       return { e, d: [p[0] - e[0], p[1] - e[1], p[2] - e[2]], a, b: bb, c };
     }),
+    // an ordinary triangle and ray moved 1e3–1e12 from the origin: the
+    // coordinates keep fewer bits of the triangle's shape
+    triangleFamily('tri-offset', 'large coordinate offsets (1e3–1e12)', n, 207, (rnd) => {
+      const off = randomDir(rnd).map((x) => x * 10 ** (3 + 9 * rnd()));
+      const a = randPt(rnd).map((x, j) => x + off[j]),
+        b = randPt(rnd).map((x, j) => x + off[j]),
+        c = randPt(rnd).map((x, j) => x + off[j]);
+      const beta = 1.4 * rnd() - 0.2,
+        gamma = (1.2 - beta) * rnd() - 0.1;
+      const p = [0, 1, 2].map((j) => a[j] + beta * (b[j] - a[j]) + gamma * (c[j] - a[j]));
+      const e = randomDir(rnd).map((x, j) => p[j] + 10 * x);
+      return { e, d: [p[0] - e[0], p[1] - e[1], p[2] - e[2]], a, b, c };
+    }),
     meshFamily(
       'fan-edges',
       'fan around a vertex: rays at shared edges',
@@ -414,6 +430,8 @@ export interface FamilyStats {
   ulpMax: number;
   /** closed meshes: rays that exact says hit and the method misses on every triangle */
   cracks: number;
+  /** triangles, both hit: the largest |β − β_exact| or |γ − γ_exact| in units of the precision's u (2⁻⁵³ or 2⁻²⁴); NaN when not measured */
+  baryMax: number;
 }
 
 function quantile(xs: number[], q: number): number {
@@ -428,7 +446,29 @@ export function measure(f: Family, method: string, precision: Precision): Family
   if (f.kind === 'sphere')
     intersectSpheres(f.rays, f.spheres, out, { method: method as 'stable', precision, tMin: f.tMin });
   else intersectTriangles(f.rays, f.triangles, out, { method: method as 'watertight', precision });
-  return compare(f, out, method, precision);
+  const stats = compare(f, out, method, precision);
+  if (f.kind === 'triangle') stats.baryMax = baryError(f, out, method as TriangleMethod, precision);
+  return stats;
+}
+
+const P = (a: Float64Array, j: number) => ({ x: a[j], y: a[j + 1], z: a[j + 2] });
+const tr = createTriangleTrace(),
+  tx = createTriangleTrace();
+
+/** The largest β or γ error against exact over the cases both hit, in units of u (traces: the kernels return t only). */
+function baryError(f: TriangleFamily, out: Float64Array, method: TriangleMethod, precision: Precision): number {
+  const unit = precision === 'float32' ? 2 ** -24 : 2 ** -53;
+  let worst = NaN;
+  for (let i = 0; i < f.exact.length; i++) {
+    if (out[i] === Infinity || f.exact[i] === Infinity) continue;
+    const ray = { origin: P(f.rays, 6 * i), direction: P(f.rays, 6 * i + 3) };
+    const t = { a: P(f.triangles, 9 * i), b: P(f.triangles, 9 * i + 3), c: P(f.triangles, 9 * i + 6) };
+    traceTriangle(ray, t, { method, precision }, tr);
+    traceTriangle(ray, t, { method: 'exact' }, tx);
+    const e = Math.max(Math.abs(tr.beta - tx.beta), Math.abs(tr.gamma - tx.gamma)) / unit;
+    if (!(e <= worst)) worst = e;
+  }
+  return worst;
 }
 
 /** Compares a method's t per case (+Infinity for a miss) with exact's. */
@@ -470,5 +510,6 @@ export function compare(f: Family, out: Float64Array, method: string, precision:
     ulpP99: quantile(errs, 0.99),
     ulpMax: quantile(errs, 1),
     cracks,
+    baryMax: NaN,
   };
 }

@@ -33,6 +33,13 @@ export function worstUlps(e: Entry): number {
   return w;
 }
 
+/** The worst β or γ error over all triangle families, in units of the precision's u (NaN: not measured). */
+export function worstBary(e: Entry): number {
+  let w = NaN;
+  for (const f of e.families) if (Number.isFinite(f.baryMax) && !(f.baryMax <= w)) w = f.baryMax;
+  return w;
+}
+
 const fmt = (x: number) =>
   !Number.isFinite(x)
     ? '—'
@@ -49,13 +56,16 @@ export function markdown(entries: Entry[], header: string): string {
     if (!es.length) continue;
     const fams = es[0].families.map((f) => f.family);
     lines.push(`### ${kind === 'sphere' ? 'Spheres' : 'Triangles'}`, '');
+    // Triangles add the largest β/γ error (units of u) to each family's cell.
+    const tri = kind === 'triangle';
     lines.push(
-      `| method | M tests/s | × three.js | wrong verdicts | ${fams.map((f) => `${f}: wrong / ulps p99 / max`).join(' | ')} |`,
+      `| method | M tests/s | × three.js | wrong verdicts | ${fams.map((f) => `${f}: wrong / ulps p99 / max${tri ? ' / β,γ u' : ''}`).join(' | ')} |`,
       `|---|---:|---:|---:|${fams.map(() => '---:').join('|')}|`,
     );
     for (const e of es) {
       const cells = e.families.map(
-        (f) => `${f.misclassified}${f.cracks ? ` (${f.cracks} cracks)` : ''} / ${fmt(f.ulpP99)} / ${fmt(f.ulpMax)}`,
+        (f) =>
+          `${f.misclassified}${f.cracks ? ` (${f.cracks} cracks)` : ''} / ${fmt(f.ulpP99)} / ${fmt(f.ulpMax)}${tri ? ` / ${fmt(f.baryMax)}` : ''}`,
       );
       lines.push(
         `| ${e.name} | ${fmt(e.mTestsPerS)} | ${e.ratio.toFixed(2)} | ${(100 * errorRate(e)).toFixed(2)}% | ${cells.join(' | ')} |`,

@@ -19,6 +19,7 @@ import {
   triangleWatertight32,
 } from './float32';
 import { sphereRobust } from './robust';
+import { triangleRobust } from './robustTriangle';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 import type { SphereMethod, TriangleMethod, TraceOptions } from './types';
@@ -79,6 +80,7 @@ export function intersectTriangles(
       return (f32 ? triangleMollerTrumbore32 : triangleMollerTrumbore)(rays, triangles, out, n, lo, hi, cull);
     if (method === 'watertight')
       return (f32 ? triangleWatertight32 : triangleWatertight)(rays, triangles, out, n, lo, hi, cull);
+    if (method === 'robust' && !f32) return triangleRobust(rays, triangles, out, n, lo, hi, cull);
   }
   out.fill(Infinity, 0, n);
   return 0;

@@ -32,6 +32,8 @@ export { intersectSpheres, intersectTriangles } from './batch';
 export type { SphereBatchOptions, TriangleBatchOptions } from './batch';
 export { sphereTextbook, sphereStable } from './sphere';
 export { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
+export { sphereRobust } from './robust';
+export { triangleRobust } from './robustTriangle';
 export { sphereExact, triangleExact, ratToDouble, decompose, isqrt } from './exact';
 export { REASONS } from './validate';
 export { ulpDistance, ulpDistance32 } from './ulp';

@@ -13,6 +13,7 @@ import {
   triangleWatertight32,
 } from './float32';
 import { sphereRobust } from './robust';
+import { triangleRobust } from './robustTriangle';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
 import type {
@@ -65,11 +66,12 @@ export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = {
   exact: sphereExact,
 };
 
-/** The float64 implementation of each triangle method (robust, for triangles, is still to come). */
+/** The float64 implementation of each triangle method. */
 export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = {
   cramer: triangleCramer,
   'moller-trumbore': triangleMollerTrumbore,
   watertight: triangleWatertight,
+  robust: triangleRobust,
   exact: triangleExact,
 };
 
@@ -279,7 +281,8 @@ export function traceTriangle(
     a = triangle.a,
     b = triangle.b,
     c = triangle.c;
-  const exact = method === 'exact';
+  // exact and robust (whose verdicts are exact's) reject only exactly degenerate triangles.
+  const exact = method === 'exact' || method === 'robust';
   let code = triangleInputCode(
     e.x,
     e.y,

@@ -93,6 +93,7 @@ export class SpeedPanel {
           h('th', {}, '× three.js'),
           h('th', {}, 'wrong / cases'),
           h('th', {}, 'worst t ulps'),
+          h('th', {}, 'worst β, γ (u)'),
         ),
       ),
     );
@@ -100,11 +101,13 @@ export class SpeedPanel {
     for (const e of entries) {
       let bad = 0,
         cases = 0,
-        worst = 0;
+        worst = 0,
+        bary = -1;
       for (const f of e.families) {
         bad += f.misclassified + f.cracks;
         cases += f.cases;
         if (Number.isFinite(f.ulpMax)) worst = Math.max(worst, f.ulpMax);
+        if (Number.isFinite(f.baryMax)) bary = Math.max(bary, f.baryMax);
       }
       body.append(
         h(
@@ -115,6 +118,7 @@ export class SpeedPanel {
           h('td', {}, e.ratio.toFixed(2)),
           h('td', {}, `${bad} / ${cases}`),
           h('td', {}, worst >= 1e6 ? worst.toExponential(1) : String(worst)),
+          h('td', {}, bary < 0 ? '—' : bary >= 1e6 ? bary.toExponential(1) : String(Number(bary.toPrecision(3)))),
         ),
       );
     }

@@ -53,6 +53,7 @@ describe.each([
   ['cramer', 'float64'],
   ['moller-trumbore', 'float64'],
   ['watertight', 'float64'],
+  ['robust', 'float64'],
   ['cramer', 'float32'],
   ['moller-trumbore', 'float32'],
   ['watertight', 'float32'],

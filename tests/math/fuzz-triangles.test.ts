@@ -1,7 +1,7 @@
 // Fuzzing the ray–triangle methods: see fuzz-shared.ts for what is checked.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { createTriangleTrace, traceTriangle, type TriangleMethod } from '../../src/math';
+import { createTriangleTrace, traceTriangle, ulpDistance, type TriangleMethod } from '../../src/math';
 import { anyVec, checkTriangleShape, range, RUNS, u } from './fuzz-shared';
 import { toRay, toTriangle, triangleCase } from './generators';
 import { show } from './helpers';
@@ -52,4 +52,44 @@ describe('fuzz: triangles', () => {
     },
     600_000,
   );
+
+  test(`robust: ${RUNS} random inputs, verdict identical to exact's everywhere, t within 4 ulps, β and γ within 4·2⁻⁵³`, () => {
+    const out = createTriangleTrace(),
+      ex = createTriangleTrace();
+    let hits = 0;
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          { weight: 5, arbitrary: fc.tuple(anyVec, anyVec, anyVec, anyVec, anyVec) },
+          {
+            weight: 5,
+            arbitrary: triangleCase.map(
+              (k) => [k.e, k.d, k.a, k.b, k.c] as [number[], number[], number[], number[], number[]],
+            ),
+          },
+        ),
+        range,
+        fc.boolean(),
+        ([e, d, a, b, c], [lo, hi], cull) => {
+          const msg = show({ e, d, a, b, c, lo, hi, cull });
+          const ray = toRay(e as never, d as never),
+            tri = toTriangle(a as never, b as never, c as never);
+          const o = { tMin: lo, tMax: hi, cullBackfaces: cull };
+          const t = traceTriangle(ray, tri, { method: 'robust', ...o }, out);
+          const x = traceTriangle(ray, tri, { method: 'exact', ...o }, ex);
+          checkTriangleShape(t, lo ?? 0, hi ?? Infinity, msg);
+          expect(t.invalid, msg).toBe(x.invalid);
+          expect(t.hit, `verdict ${msg}`).toBe(x.hit);
+          if (x.hit) {
+            hits++;
+            expect(ulpDistance(t.t, x.t), `t ${msg}`).toBeLessThanOrEqual(4);
+            expect(Math.abs(t.beta - x.beta), msg).toBeLessThanOrEqual(4 * u);
+            expect(Math.abs(t.gamma - x.gamma), msg).toBeLessThanOrEqual(4 * u);
+          }
+        },
+      ),
+      { seed: 63, numRuns: RUNS },
+    );
+    expect(hits).toBeGreaterThan(RUNS / 20);
+  }, 600_000);
 });

@@ -12,7 +12,7 @@ import {
 } from '../../src/math';
 
 const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'robust', 'exact'];
-const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'exact'];
+const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
 const bad = [NaN, Infinity, -Infinity];
 
 // A valid ray–sphere pair that hits: ox..dz, cx, cy, cz, r.
@@ -105,9 +105,9 @@ test('unknown methods and not-yet-available ones are reported, not thrown', () =
     traceTriangle(
       { origin: ray.origin, direction: ray.direction },
       { a: { x: 0, y: 0, z: 0 }, b: { x: 1, y: 0, z: 0 }, c: { x: 0, y: 1, z: 0 } },
-      { method: 'robust' },
+      { method: 'robust', precision: 'float32' },
     ).invalid,
-  ).toMatch(/not implemented yet/);
+  ).toMatch(/no float32 version/);
   expect(traceSphere(ray, sphere, { method: 'exact', precision: 'float32' }).invalid).toMatch(/no float32 version/);
   expect(traceSphere(ray, sphere, { precision: 'float64x' as Precision }).invalid).toMatch(/unknown precision/);
   // beyond float32's range: valid as doubles, invalid once rounded to float32
@@ -125,7 +125,7 @@ describe('batch kernels miss on every invalid input', () => {
     expect(intersectSpheres(rays, spheres, out, { method })).toBe(0);
     expect([...out].every((t) => t === Infinity)).toBe(true);
   });
-  test.each(['cramer', 'moller-trumbore', 'watertight'] as const)('triangles (%s)', (method) => {
+  test.each(['cramer', 'moller-trumbore', 'watertight', 'robust'] as const)('triangles (%s)', (method) => {
     const all = [...triNonFinite, ...triOther];
     const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
     const tris = new Float64Array(all.flatMap(({ x }) => x.slice(6)));

@@ -30,7 +30,7 @@ const RUNS = 400;
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u); // pbrt's γ(n)
 const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'exact'];
-const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'exact'];
+const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
 
 const traceS = (k: SphereCase, method: SphereMethod, tMin?: number) =>
   traceSphere(toRay(k.e, k.d), toSphere(k.c, k.R), { method, tMin });

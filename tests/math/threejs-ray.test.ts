@@ -81,7 +81,7 @@ describe.each(sphereMethods)('three.js Ray.intersectsSphere, re-expressed (%s)',
   });
 });
 
-const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'exact'];
+const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
 
 describe.each(triangleMethods)('three.js Ray.intersectTriangle, re-expressed (%s)', (method) => {
   // three.js mutates a, b, c and the direction in sequence; each state is spelt out here.

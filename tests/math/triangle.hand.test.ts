@@ -210,7 +210,7 @@ const cases: Case[] = [
   },
 ];
 
-const methods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'exact'];
+const methods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
 // Every input and intermediate here is exact in float32 too, so float32 must agree.
 const runs: [TriangleMethod, Precision][] = [
   ...methods.map((m) => [m, 'float64'] as [TriangleMethod, Precision]),

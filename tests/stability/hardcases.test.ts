@@ -19,7 +19,7 @@ const run = (id: string, method: string, precision: 'float64' | 'float32' = 'flo
 
 afterAll(() => {
   const row = (s: FamilyStats) =>
-    `${s.family.padEnd(14)} ${s.method.padEnd(16)} ${s.precision}  cases ${String(s.cases).padStart(4)}  misclassified ${String(s.misclassified).padStart(4)}  cracks ${String(s.cracks).padStart(3)}  t ulps median/p99/max ${s.ulpMedian}/${s.ulpP99}/${s.ulpMax}`;
+    `${s.family.padEnd(14)} ${s.method.padEnd(16)} ${s.precision}  cases ${String(s.cases).padStart(4)}  misclassified ${String(s.misclassified).padStart(4)}  cracks ${String(s.cracks).padStart(3)}  t ulps median/p99/max ${s.ulpMedian}/${s.ulpP99}/${s.ulpMax}  β,γ u ${s.baryMax}`;
   console.log(table.map(row).join('\n'));
 });
 
@@ -119,5 +119,21 @@ describe('triangles', () => {
   test('slivers and needles: measured, not bounded (robust’s job); watertight float64 keeps 99% of verdicts', () => {
     for (const m of methods) for (const p of ['float64', 'float32'] as const) run('sliver', m, p);
     expect(run('sliver', 'watertight').misclassified).toBeLessThanOrEqual(N / 100);
+  });
+});
+
+describe('triangles: robust', () => {
+  test('on every triangle family: the verdict is exact’s (no cracks), t within 4 ulps, β and γ within 4·2⁻⁵³', () => {
+    for (const f of triangles) {
+      const s = run(f.id, 'robust');
+      expect(s.misclassified, f.id).toBe(0);
+      expect(s.cracks, f.id).toBe(0);
+      if (!Number.isNaN(s.ulpMax)) expect(s.ulpMax, f.id).toBeLessThanOrEqual(4);
+      if (!Number.isNaN(s.baryMax)) expect(s.baryMax, f.id).toBeLessThanOrEqual(4);
+    }
+  });
+  test('large offsets (1e3–1e12): watertight keeps most verdicts, robust all of them', () => {
+    for (const m of ['cramer', 'moller-trumbore', 'watertight'] as const) run('tri-offset', m);
+    expect(run('tri-offset', 'watertight').misclassified).toBeLessThanOrEqual(N / 50);
   });
 });
