@@ -22,6 +22,7 @@ import { Controls } from './panels/controls';
 import { h, setText } from './panels/dom';
 import { SlipsPanel } from './panels/slipsPanel';
 import { SpeedPanel } from './panels/speedPanel';
+import { CrackPanel } from './panels/crackPanel';
 import { sphereCase, SpherePanel } from './panels/spherePanel';
 import { triangleCase, TrianglePanel } from './panels/trianglePanel';
 import { copyText, KeyStrip, StepBar, valuesAsLatex } from './panels/share';
@@ -78,6 +79,7 @@ const spherePanel = new SpherePanel();
 const trianglePanel = new TrianglePanel();
 const slipsPanel = new SlipsPanel();
 const speedPanel = new SpeedPanel();
+const crackPanel = new CrackPanel();
 let scene: SceneView | null = null;
 let handles: Handles | null = null;
 let focusedHandle: string | null = null;
@@ -198,6 +200,7 @@ app.append(
       controls.hardCases,
       slipsPanel.el,
       speedPanel.el,
+      crackPanel.el,
     ),
   ),
 );

@@ -328,13 +328,19 @@ export function icosphere(): { verts: number[][]; faces: number[][] } {
   return { verts, faces };
 }
 
-/** The triangle families of the precision issue. */
-export function triangleFamilies(n = 400): TriangleFamily[] {
-  const fanVerts: number[][] = [[0.1, -0.05, 0.7]];
+/** A fan of 9 triangles around a raised vertex (vertex 0), counter-clockwise seen from +z. */
+export function fan(): { verts: number[][]; faces: number[][] } {
+  const verts: number[][] = [[0.1, -0.05, 0.7]];
   const k = 9;
   for (let i = 0; i < k; i++)
-    fanVerts.push([Math.cos((2 * Math.PI * i) / k), Math.sin((2 * Math.PI * i) / k), 0.3 * Math.sin(3 * i)]);
-  const fanFaces = Array.from({ length: k }, (_, i) => [0, 1 + i, 1 + ((i + 1) % k)]);
+    verts.push([Math.cos((2 * Math.PI * i) / k), Math.sin((2 * Math.PI * i) / k), 0.3 * Math.sin(3 * i)]);
+  const faces = Array.from({ length: k }, (_, i) => [0, 1 + i, 1 + ((i + 1) % k)]);
+  return { verts, faces };
+}
+
+/** The triangle families of the precision issue. */
+export function triangleFamilies(n = 400): TriangleFamily[] {
+  const { verts: fanVerts, faces: fanFaces } = fan();
   const ico = icosphere();
   return [
     // within 1e-12 (relative) of an edge or a vertex, either side

@@ -2,9 +2,11 @@
 // error" view: the same kernels, peer and hard cases as `npm run bench`, run in
 // the reader's browser without blocking the page. Messages: { type: 'run' }
 // in; { type: 'progress', done, total, label } and { type: 'done', entries,
-// svg, header } out.
+// svg, header } out; and { type: 'cracks', options } in, { type: 'cracks',
+// image } out (the page's crack view, src/bench/cracks.ts).
 import { intersectSpheres, intersectTriangles, type Precision } from '../math';
 import { makePeerData, peerSpheres, peerTriangles } from '../scene/threePeer';
+import { castCracks, type CrackOptions } from './cracks';
 import { buildEntries, label, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS } from './entries';
 import { timePairs } from './harness';
 import { svg } from './report';
@@ -65,9 +67,16 @@ function run(n: number, rounds: number, cases: number): void {
 }
 
 self.onmessage = (ev: MessageEvent) => {
-  const m = ev.data as { type: string; n?: number; rounds?: number; cases?: number };
-  if (m?.type !== 'run') return;
+  const m = ev.data as { type: string; n?: number; rounds?: number; cases?: number; options?: CrackOptions };
   try {
+    if (m?.type === 'cracks' && m.options) {
+      const image = castCracks(m.options);
+      (self as unknown as { postMessage(m: unknown, t: Transferable[]): void }).postMessage({ type: 'cracks', image }, [
+        image.pixels.buffer,
+      ]);
+      return;
+    }
+    if (m?.type !== 'run') return;
     run(m.n ?? 16384, m.rounds ?? 7, m.cases ?? 200);
   } catch (err) {
     post({ type: 'error', message: String((err as Error)?.message ?? err) });

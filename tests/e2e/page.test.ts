@@ -253,11 +253,50 @@ describe('the page', () => {
     expect(rows).toContain('sphere three.js Ray');
     expect(rows).toContain('sphere robust float64');
     expect(rows).toContain('triangle watertight float32');
-    expect(rows.length).toBe(6 + 7);
-    // robust: no wrong verdict on the sphere hard cases
+    expect(rows).toContain('triangle robust float64');
+    expect(rows.length).toBe(6 + 8);
+    // robust: no wrong verdict on the sphere or the triangle hard cases, β and γ within 4 u
     const robust = await page.textContent('[data-entry="sphere robust float64"] td:nth-child(4)');
     expect(robust).toMatch(/^0 \//);
+    expect(await page.textContent('[data-entry="triangle robust float64"] td:nth-child(4)')).toMatch(/^0 \//);
+    const bary = Number(await page.textContent('[data-entry="triangle robust float64"] td:nth-child(6)'));
+    expect(bary).toBeLessThanOrEqual(4);
     await page.locator('[data-panel="speed"]').screenshot({ path: 'test-results/speed-vs-error.png' });
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  test('crack view: Möller–Trumbore in float32 cracks at the fan’s apex, watertight and robust do not; red pixels counted', async () => {
+    const { page, log } = await openPage(browser, base);
+    const cast = async (method: string, precision: string) => {
+      await page.selectOption('[data-crack="method"]', method);
+      await page.selectOption('[data-crack="precision"]', precision);
+      await page.click('[data-action="cast-cracks"]');
+      await page.waitForFunction(
+        (w) => {
+          const el = document.querySelector('[data-quantity="cracks"]');
+          return el?.getAttribute('data-value') !== 'NaN' && el?.textContent?.startsWith(w);
+        },
+        `${method} ${precision}`,
+        { timeout: 60_000 },
+      );
+      const n = Number(await page.getAttribute('[data-quantity="cracks"]', 'data-value'));
+      // the canvas's red pixels are the cracks (each one pixel of the 128 × 128 image)
+      const red = await page.evaluate(() => {
+        const cv = document.querySelector('.crack-canvas') as HTMLCanvasElement;
+        const d = cv.getContext('2d')!.getImageData(0, 0, cv.width, cv.height).data;
+        let k = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i] === 230 && d[i + 1] === 0 && d[i + 2] === 0) k++;
+        return k;
+      });
+      expect(red, `${method} ${precision}`).toBe(n);
+      return n;
+    };
+    expect(await cast('moller-trumbore', 'float32')).toBeGreaterThan(10);
+    await page.locator('[data-panel="cracks"]').screenshot({ path: 'test-results/cracks-mt-float32.png' });
+    expect(await cast('watertight', 'float32')).toBe(0);
+    expect(await cast('robust', 'float64')).toBe(0);
+    expect(await page.textContent('[data-quantity="cracks"]')).toMatch(/0 crack pixels/);
     expect(log.errors).toEqual([]);
     await page.close();
   });
