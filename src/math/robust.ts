@@ -1,67 +1,186 @@
-// robust: as accurate as `exact` everywhere, nearly as fast as `stable` on
-// ordinary rays. An adaptive scheme in three tiers, each certifying what it
-// returns with a counted error bound (pbrt's γ(n) = n·u/(1 − n·u), u = 2⁻⁵³):
+// robust sphere: as accurate as `exact` everywhere, and far cheaper on
+// ordinary rays. Tiers, each certifying what it returns with a counted error
+// bound (pbrt's γ(n) = n·u/(1 − n·u), u = 2⁻⁵³):
 //
 // 1. double, the stable path: the line's verdict is certain when
 //    |R − |l|| > γ(24)·(|f| + R) (|l|'s error, counted in fuzz-shared.ts);
-//    most misses end here.
-// 2. double-double (dd.ts: TwoSum, Dekker/Veltkamp TwoProduct — no FMA in
-//    JavaScript): the coefficients A, h = d·f and C = f·f − R² to ~106 bits
-//    from the error-free f = e − c, then one Newton step on
-//    P(t) = At² + 2ht + C from stable's root. For a quadratic the step's error
-//    is exactly |P̂ − P|/|P′| + A·δ²/|P′| (+ P′'s own rounding), all counted;
-//    the root is kept when that bound is under 2 ulps of t and clear of tMin
-//    and tMax, so t is within 2.5 ulps of the correctly rounded root.
+//    most misses end here. The same bound brackets the gap between the roots,
+//    g = 2√(R² − |l|²)/|d|.
+// 2. one Newton step on P(t) = |f + t d|² − R² from stable's root, with the
+//    residual evaluated almost error-free: f = e − c by TwoSum, t·d by
+//    Dekker/Veltkamp TwoProduct (JavaScript has no FMA), w = f + t d as a
+//    double-double, |w|² − R² summed with TwoSum (dd.ts has the same
+//    transformations; they are written out here, each factor split once,
+//    because calls cost 3× in this loop, measured). For a quadratic the step
+//    is exact up to A·x²/|P′| (x the start's distance to the root, bounded
+//    from P′ = A(2x ∓ g) and the gap's bracket) plus P's and P′'s evaluation
+//    errors over |P′|, all counted. t is kept when the total E satisfies
+//    E ≤ 3u(|t| − E) (then it is within 4 ulps of the correctly rounded
+//    root) and tMin, tMax are clear of it by E. Only the root that decides
+//    the verdict is refined (both when a trace wants them).
 // 3. exact (exact.ts) when neither certifies: tangents, grazes tighter than
-//    the bounds, roots at tMin, inputs beyond ±1e±100 where the relative
-//    bounds stop holding.
+//    the bounds, roots at tMin or tMax, and inputs beyond ±1e±100 (or with
+//    d·d outside the double range), where the relative bounds stop holding.
 //
-// Stated bound (tests/stability): the verdict equals exact's and t is within
-// 4 ulps of the correctly rounded root on every hard-case family.
+// Stated bound (tests/stability, fuzz-spheres): the verdict is exact's on
+// every input and t is within 4 ulps of the correctly rounded root.
 
-import { DD, ddAdd, ddMul, twoProd, twoSum } from './dd';
 import { sphereExactOne } from './exact';
-import { validBits } from './sphere';
 import type { SphereSteps } from './types';
 
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u);
 const G24 = gamma(24);
 const U2 = u * u;
+const K = 1 + 16 * u;
+/** Veltkamp's splitting constant 2^27 + 1 (dd.ts). */
+const SPLIT = 134217729;
 
 /** Magnitudes where the relative bounds hold: no underflow or overflow in squares and products. */
 const tame = (x: number) => x === 0 || (Math.abs(x) > 1e-100 && Math.abs(x) < 1e100);
 
-/** The current ray's double-double coefficients, for refine() (module scratch: no closure per ray). */
-const R = { Ah: 0, Al: 0, hh: 0, hl: 0, Ch: 0, Cl: 0, A: 0, h: 0, hAbs: 0, cAbs: 0, tMin: 0, tMax: 0, certain: true };
+/** refine()'s result: [t, E], t NaN when uncertain (module scratch: no allocation per ray). */
+const RT = new Float64Array(2);
 
 /**
- * One Newton step on P(t) = At² + 2ht + C from tt, with P evaluated in
- * double-double; clears R.certain unless the result is provably within 2
- * ulps of the root and clear of tMin and tMax.
+ * One certified Newton step from t0 towards the root on side `side` (−1 the
+ * smaller, +1 the larger), for the ray e + t d and the sphere (c, r), with the
+ * gap between the roots g ∈ [gLo, gHi]. Writes t and its bound E to RT, or
+ * NaN when it cannot certify.
  */
-function refine(tt: number): number {
-  // P(t) = (A t + 2h) t + C in double-double; P'(t) = 2(A t + h) in double.
-  ddMul(R.Ah, R.Al, tt, 0);
-  ddAdd(DD[0], DD[1], 2 * R.hh, 2 * R.hl);
-  ddMul(DD[0], DD[1], tt, 0);
-  ddAdd(DD[0], DD[1], R.Ch, R.Cl);
-  const P = DD[0] + DD[1];
-  const dP = 2 * (R.A * tt + R.h);
-  const delta = -P / dP;
-  const next = tt + delta;
-  // |P̂ − P| ≤ 64u²·(A t² + 2|h|abs|t| + |C|abs), with slack for the ~10 double-double
-  // operations; P′'s relative error ≤ γ(6)·(A|t| + |h|abs)/|A t + h|; A δ²/|P′| is the
-  // step's own (exact, for a quadratic) remainder.
-  const at = Math.abs(tt);
-  const errP = 64 * U2 * (R.A * at * at + 2 * R.hAbs * at + R.cAbs);
-  const relDP = (gamma(6) * (R.A * at + R.hAbs)) / Math.abs(R.A * tt + R.h);
+function refine(
+  t0: number,
+  side: number,
+  ox: number,
+  oy: number,
+  oz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  cx: number,
+  cy: number,
+  cz: number,
+  r: number,
+  A: number,
+  invA: number,
+  gLo: number,
+  gHi: number,
+): void {
+  RT[0] = NaN;
+  if (!tame(t0)) return;
+  // f = e − c exactly (TwoSum), d and R² split exactly.
+  const fhx = ox - cx,
+    fhy = oy - cy,
+    fhz = oz - cz;
+  let w = fhx - ox;
+  const flx = ox - (fhx - w) + (-cx - w);
+  w = fhy - oy;
+  const fly = oy - (fhy - w) + (-cy - w);
+  w = fhz - oz;
+  const flz = oz - (fhz - w) + (-cz - w);
+  let z = SPLIT * dx;
+  const dxh = z - (z - dx),
+    dxl = dx - dxh;
+  z = SPLIT * dy;
+  const dyh = z - (z - dy),
+    dyl = dy - dyh;
+  z = SPLIT * dz;
+  const dzh = z - (z - dz),
+    dzl = dz - dzh;
+  z = SPLIT * r;
+  const rh = z - (z - r),
+    rl = r - rh;
+  const rr = r * r;
+  const rrl = rl * rl - (rr - rh * rh - 2 * rh * rl);
+  z = SPLIT * t0;
+  const th = z - (z - t0),
+    tl = t0 - th;
+  // w = f + t0·d per component, as wh + wl (wl within εw of the rest).
+  let p = t0 * dx;
+  let pl = tl * dxl - (p - th * dxh - tl * dxh - th * dxl);
+  const wx = fhx + p;
+  w = wx - fhx;
+  const wxl = fhx - (wx - w) + (p - w) + flx + pl;
+  const ex = 2.01 * U2 * (Math.abs(wx) + Math.abs(fhx) + Math.abs(p)) + 1e-300;
+  p = t0 * dy;
+  pl = tl * dyl - (p - th * dyh - tl * dyh - th * dyl);
+  const wy = fhy + p;
+  w = wy - fhy;
+  const wyl = fhy - (wy - w) + (p - w) + fly + pl;
+  const ey = 2.01 * U2 * (Math.abs(wy) + Math.abs(fhy) + Math.abs(p)) + 1e-300;
+  p = t0 * dz;
+  pl = tl * dzl - (p - th * dzh - tl * dzh - th * dzl);
+  const wz = fhz + p;
+  w = wz - fhz;
+  const wzl = fhz - (wz - w) + (p - w) + flz + pl;
+  const ez = 2.01 * U2 * (Math.abs(wz) + Math.abs(fhz) + Math.abs(p)) + 1e-300;
+  // P = |w|² − R²: the squares wh² by TwoProduct, their sum with R² by TwoSum, the rest in double.
+  z = SPLIT * wx;
+  let hh = z - (z - wx),
+    ll = wx - hh;
+  const sx = wx * wx;
+  const sxl = ll * ll - (sx - hh * hh - 2 * hh * ll);
+  z = SPLIT * wy;
+  hh = z - (z - wy);
+  ll = wy - hh;
+  const sy = wy * wy;
+  const syl = ll * ll - (sy - hh * hh - 2 * hh * ll);
+  z = SPLIT * wz;
+  hh = z - (z - wz);
+  ll = wz - hh;
+  const sz = wz * wz;
+  const szl = ll * ll - (sz - hh * hh - 2 * hh * ll);
+  const s1 = sx + sy;
+  w = s1 - sx;
+  const e1 = sx - (s1 - w) + (sy - w);
+  const s2 = s1 + sz;
+  w = s2 - s1;
+  const e2 = s1 - (s2 - w) + (sz - w);
+  const s3 = s2 - rr;
+  w = s3 - s2;
+  const e3 = s2 - (s3 - w) + (-rr - w);
+  const cross = 2 * (wx * wxl + wy * wyl + wz * wzl);
+  const P = s3 + (e1 + e2 + e3 + sxl + syl + szl - rrl + cross);
+  const lo =
+    Math.abs(e1) +
+    Math.abs(e2) +
+    Math.abs(e3) +
+    Math.abs(sxl) +
+    Math.abs(syl) +
+    Math.abs(szl) +
+    Math.abs(rrl) +
+    Math.abs(cross);
+  const errP =
+    u * Math.abs(P) +
+    13 * u * lo +
+    2.02 * (Math.abs(wx) * ex + Math.abs(wy) * ey + Math.abs(wz) * ez) +
+    1.01 * (wxl * wxl + wyl * wyl + wzl * wzl + ex * ex + ey * ey + ez * ez) +
+    1e-300;
+  // P′ = 2 w·d in double.
+  const dP = 2 * (wx * dx + wy * dy + wz * dz);
+  const errDP =
+    2 *
+      (4.01 * u * (Math.abs(wx * dx) + Math.abs(wy * dy) + Math.abs(wz * dz)) +
+        1.01 * (Math.abs(wxl * dx) + Math.abs(wyl * dy) + Math.abs(wzl * dz)) +
+        1.01 * (ex * Math.abs(dx) + ey * Math.abs(dy) + ez * Math.abs(dz))) +
+    1e-300;
+  // The start's side: P′ < 0 before the midpoint (the smaller root), > 0 after.
+  if (!(side * dP > errDP)) return;
   const adP = Math.abs(dP);
-  const bound = errP / adP + (R.A * delta * delta) / adP + (Math.abs(delta) * relDP) / (1 - relDP);
-  const ulp = Math.abs(next) * 2 * u || Number.MIN_VALUE;
-  if (!(bound <= 2 * ulp) || !(relDP < 0.5)) R.certain = false;
-  if (Math.abs(next - R.tMin) <= bound + ulp || Math.abs(next - R.tMax) <= bound + ulp) R.certain = false;
-  return next + 0;
+  const dLo = adP - errDP;
+  // x = t0 − root: P′/A = 2x − g (smaller root) or 2x + g (larger), so |x| ≤ bracket/2.
+  // (invA = fl(1/A) is within u of 1/A: the 6u margins cover it and the products.)
+  const qLo = dLo * invA * (1 - 6 * u),
+    qHi = (adP + errDP) * invA * (1 + 6 * u);
+  const xb = 0.5 * Math.max(Math.abs(qHi - gLo), Math.abs(gHi - qLo)) * K;
+  if (!(4 * xb < gLo)) return;
+  const delta = -P / dP;
+  const t = t0 + delta;
+  // Newton's own remainder A x²/P′, then P's and P′'s errors through the step.
+  const E = ((A * xb * xb + errP + Math.abs(delta) * errDP) / dLo + u * Math.abs(delta) + u * Math.abs(t)) * K + 1e-290;
+  if (!(E <= 3 * u * (Math.abs(t) - E))) return;
+  RT[0] = t + 0;
+  RT[1] = E;
 }
 
 export function sphereRobust(
@@ -92,100 +211,74 @@ export function sphereRobust(
     const A = dx * dx + dy * dy + dz * dz;
     const h = dx * fx + dy * fy + dz * fz;
     const ff = fx * fx + fy * fy + fz * fz;
-    const C = ff - r * r;
+    const rr = r * r;
+    const C = ff - rr;
     const kk = h / A;
     const lx = fx - kk * dx,
       ly = fy - kk * dy,
       lz = fz - kk * dz;
-    const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
-    const discQ = A * (r - l) * (r + l);
-    const fl = Math.sqrt(ff);
-    const ok = validBits(ox, oy, oz, cx, cy, cz, r, A) === 1;
-    const tameAll = tame(A) && tame(ff) && tame(r * r) && tame(h) && tame(fl);
-    const lineCertain = ok && tameAll && Math.abs(r - l) > G24 * (fl + r);
+    const l2 = lx * lx + ly * ly + lz * lz;
+    // Every input finite, r > 0, and magnitudes where the relative bounds hold
+    // (underflow elsewhere errs by under 1e-300, far below R·γ(24)); else exact decides.
+    const finite = ox * 0 + oy * 0 + (oz * 0 + cx * 0) + (cy * 0 + cz * 0 + (A * 0 + r * 0)) === 0;
+    const inRange = finite && A > 1e-100 && A < 1e100 && ff < 1e100 && rr > 1e-100 && rr < 1e100;
     let t = Infinity;
-    let toExact = false;
+    let toExact = !inRange;
     let t0 = NaN,
       t1 = NaN;
-    if (!ok) {
-      t = Infinity; // invalid input: a miss (the trace says why)
-    } else if (lineCertain && !(discQ >= 0)) {
-      t = Infinity; // certified miss: the line passes outside
-    } else if (lineCertain) {
-      // Stable's roots, to start Newton from.
-      const sq = Math.sqrt(discQ);
-      const q = h >= 0 ? -(h + sq) : sq - h;
-      const ta = C / q + 0,
-        tb = q / A;
-      const lo0 = ta < tb ? ta : tb,
-        hi0 = ta < tb ? tb : ta;
-      // Tier 2: double-double coefficients from the error-free f = e − c.
-      twoSum(ox, -cx);
-      const fxh = DD[0],
-        fxl = DD[1];
-      twoSum(oy, -cy);
-      const fyh = DD[0],
-        fyl = DD[1];
-      twoSum(oz, -cz);
-      const fzh = DD[0],
-        fzl = DD[1];
-      twoProd(dx, dx);
-      let Ah = DD[0],
-        Al = DD[1];
-      twoProd(dy, dy);
-      ddAdd(Ah, Al, DD[0], DD[1]);
-      Ah = DD[0];
-      Al = DD[1];
-      twoProd(dz, dz);
-      ddAdd(Ah, Al, DD[0], DD[1]);
-      Ah = DD[0];
-      Al = DD[1];
-      ddMul(dx, 0, fxh, fxl);
-      let hh = DD[0],
-        hl = DD[1];
-      ddMul(dy, 0, fyh, fyl);
-      ddAdd(hh, hl, DD[0], DD[1]);
-      hh = DD[0];
-      hl = DD[1];
-      ddMul(dz, 0, fzh, fzl);
-      ddAdd(hh, hl, DD[0], DD[1]);
-      hh = DD[0];
-      hl = DD[1];
-      ddMul(fxh, fxl, fxh, fxl);
-      let Ch = DD[0],
-        Cl = DD[1];
-      ddMul(fyh, fyl, fyh, fyl);
-      ddAdd(Ch, Cl, DD[0], DD[1]);
-      Ch = DD[0];
-      Cl = DD[1];
-      ddMul(fzh, fzl, fzh, fzl);
-      ddAdd(Ch, Cl, DD[0], DD[1]);
-      Ch = DD[0];
-      Cl = DD[1];
-      twoProd(r, r);
-      ddAdd(Ch, Cl, -DD[0], -DD[1]);
-      Ch = DD[0];
-      Cl = DD[1];
-      R.Ah = Ah;
-      R.Al = Al;
-      R.hh = hh;
-      R.hl = hl;
-      R.Ch = Ch;
-      R.Cl = Cl;
-      R.A = A;
-      R.h = h;
-      R.hAbs = Math.abs(dx * fx) + Math.abs(dy * fy) + Math.abs(dz * fz);
-      R.cAbs = ff + r * r;
-      R.tMin = tMin;
-      R.tMax = tMax;
-      R.certain = true;
-      t0 = refine(lo0);
-      t1 = refine(hi0);
-      if (R.certain) {
-        if (t0 >= tMin && t0 <= tMax) t = t0;
-        else if (t1 >= tMin && t1 <= tMax) t = t1;
-      } else toExact = true;
-    } else toExact = true;
+    let l = NaN,
+      discQ = NaN;
+    // A clear miss stops before the square roots: |l̂ − |l|| ≤ γ(24)(|f| + R) ≤ γ(24)(|f|² + 1 + R),
+    // and l2 > (R + that)²(1 + 8u) puts fl(√l2), hence |l|, beyond R.
+    const elCheap = G24 * (ff + 1 + r);
+    if (inRange && s === undefined && l2 > (r + elCheap) * (r + elCheap) * (1 + 8 * u)) {
+      out[k] = Infinity;
+      continue;
+    }
+    if (inRange) {
+      l = Math.sqrt(l2);
+      discQ = A * (r - l) * (r + l);
+      const el = G24 * (Math.sqrt(ff) + r);
+      if (!(Math.abs(r - l) > el)) toExact = true;
+      else if (l < r) {
+        // Stable's roots, to start Newton from.
+        const sq = Math.sqrt(discQ);
+        const q = h >= 0 ? -(h + sq) : sq - h;
+        const ta = C / q + 0,
+          tb = q / A;
+        const lo0 = ta < tb ? ta : tb,
+          hi0 = ta < tb ? tb : ta;
+        // The gap between the roots, g = 2√((R − |l|)(R + |l|)/A) = 2√discQ/A for the
+        // exact |l|, bracketed by |l|'s bound: g moves by at most a factor 1 ± el/(R − |l|).
+        const invA = 1 / A;
+        const g = 2 * sq * invA; // two roundings more than 2√discQ/A: inside the 10u below
+        const rel = el / (r - l);
+        const gLo = g * (1 - rel) * (1 - 10 * u),
+          gHi = g * (1 + rel) * (1 + 10 * u);
+        // The smaller root first; the larger only when the smaller is before tMin (or for a trace).
+        refine(lo0, -1, ox, oy, oz, dx, dy, dz, cx, cy, cz, r, A, invA, gLo, gHi);
+        const a0 = RT[0],
+          E0 = RT[1];
+        let a1 = NaN,
+          E1 = NaN;
+        const needHi = s !== undefined || a0 + E0 < tMin;
+        if (a0 === a0 && needHi) {
+          refine(hi0, 1, ox, oy, oz, dx, dy, dz, cx, cy, cz, r, A, invA, gLo, gHi);
+          a1 = RT[0];
+          E1 = RT[1];
+        }
+        if (a0 !== a0 || (needHi && a1 !== a1)) toExact = true;
+        else if (a0 - E0 >= tMin && a0 + E0 <= tMax) t = a0;
+        else if (a0 - E0 > tMax) t = Infinity;
+        else if (a0 + E0 < tMin) {
+          if (a1 - E1 >= tMin && a1 + E1 <= tMax) t = a1;
+          else if (!(a1 + E1 < tMin || a1 - E1 > tMax)) toExact = true;
+        } else toExact = true;
+        t0 = a0;
+        t1 = a1;
+      }
+      // else: certified miss, the line passes outside
+    }
     if (toExact) {
       // Tier 3: exact (fills the steps with exact's numbers).
       t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);

@@ -201,7 +201,20 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
     d = ray.direction,
     c = sphere.center,
     R = sphere.radius;
-  let code = sphereInputCode(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, method === 'exact' || f32);
+  // exact and robust (which falls back to exact) take any finite nonzero d.
+  let code = sphereInputCode(
+    e.x,
+    e.y,
+    e.z,
+    d.x,
+    d.y,
+    d.z,
+    c.x,
+    c.y,
+    c.z,
+    R,
+    method === 'exact' || method === 'robust' || f32,
+  );
   RAY[0] = e.x;
   RAY[1] = e.y;
   RAY[2] = e.z;

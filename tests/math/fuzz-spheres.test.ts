@@ -1,7 +1,7 @@
 // Fuzzing the ray–sphere methods: see fuzz-shared.ts for what is checked.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { createSphereTrace, traceSphere } from '../../src/math';
+import { createSphereTrace, traceSphere, ulpDistance } from '../../src/math';
 import { anyDouble, anyVec, checkSphereShape, range, RUNS, sphereCertified } from './fuzz-shared';
 import { sphereCase, toRay, toSphere } from './generators';
 import { show } from './helpers';
@@ -46,4 +46,39 @@ describe('fuzz: spheres', () => {
     },
     600_000,
   );
+
+  test(`robust: ${RUNS} random inputs, verdict identical to exact's everywhere, t within 4 ulps`, () => {
+    const out = createSphereTrace(),
+      ex = createSphereTrace();
+    let hits = 0;
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          { weight: 5, arbitrary: fc.tuple(anyVec, anyVec, anyVec, anyDouble) },
+          {
+            weight: 5,
+            arbitrary: sphereCase.map((k) => [k.e, k.d, k.c, k.R] as [number[], number[], number[], number]),
+          },
+        ),
+        range,
+        ([e, d, c, R], [lo, hi]) => {
+          const msg = show({ e, d, c, R, lo, hi });
+          const ray = toRay(e as never, d as never),
+            sph = toSphere(c as never, R);
+          const t = traceSphere(ray, sph, { method: 'robust', tMin: lo, tMax: hi }, out);
+          const x = traceSphere(ray, sph, { method: 'exact', tMin: lo, tMax: hi }, ex);
+          checkSphereShape(t, lo ?? 0, hi ?? Infinity, msg);
+          expect(t.invalid, msg).toBe(x.invalid);
+          expect(t.hit, `verdict ${msg}`).toBe(x.hit);
+          if (x.hit) {
+            hits++;
+            expect(ulpDistance(t.t, x.t), `t ${msg}`).toBeLessThanOrEqual(4);
+            expect(t.root, msg).toBe(x.root);
+          }
+        },
+      ),
+      { seed: 64, numRuns: RUNS },
+    );
+    expect(hits).toBeGreaterThan(RUNS / 20);
+  }, 600_000);
 });

@@ -55,14 +55,21 @@ describe.each(sphereMethods)('sphere, invalid input (%s)', (method) => {
   });
 });
 
-test('sphere: d·d outside the double range is invalid for double methods, fine for exact', () => {
+test('sphere: d·d outside the double range is invalid for double methods, fine for exact and robust', () => {
   const tiny = sphereFrom([0, 0, 5, 0, 0, -1e-200, 0, 0, 0, 1]);
   expect(traceSphere(tiny.ray, tiny.sphere, { method: 'stable' }).invalid).toMatch(/double range/);
-  const ex = traceSphere(tiny.ray, tiny.sphere, { method: 'exact' });
-  expect(ex.invalid).toBeUndefined();
-  expect(ex.hit).toBe(true);
-  // t = 4 in units of d, d = 1e-200: t = 4e200 correctly rounded
-  expect(ex.t).toBe(4e200);
+  for (const method of ['exact', 'robust'] as const) {
+    const ex = traceSphere(tiny.ray, tiny.sphere, { method });
+    expect(ex.invalid).toBeUndefined();
+    expect(ex.hit).toBe(true);
+    // t = 4 in units of d, d = 1e-200: t = 4e200 correctly rounded
+    expect(ex.t).toBe(4e200);
+  }
+  const rays = new Float64Array([0, 0, 5, 0, 0, -1e-200]),
+    spheres = new Float64Array([0, 0, 0, 1]),
+    out = new Float64Array(1);
+  expect(intersectSpheres(rays, spheres, out, { method: 'robust' })).toBe(1);
+  expect(out[0]).toBe(4e200);
 });
 
 const triNonFinite = goodTri.flatMap((_, i) =>
@@ -118,7 +125,11 @@ test('unknown methods and not-yet-available ones are reported, not thrown', () =
 
 describe('batch kernels miss on every invalid input', () => {
   test.each(['textbook', 'stable', 'robust'] as const)('spheres (%s)', (method) => {
-    const all = [...sphereNonFinite, ...sphereOther, { x: [0, 0, 5, 0, 0, -1e-200, 0, 0, 0, 1] }];
+    const all = [
+      ...sphereNonFinite,
+      ...sphereOther,
+      ...(method === 'robust' ? [] : [{ x: [0, 0, 5, 0, 0, -1e-200, 0, 0, 0, 1] }]),
+    ];
     const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
     const spheres = new Float64Array(all.flatMap(({ x }) => x.slice(6)));
     const out = new Float64Array(all.length);
