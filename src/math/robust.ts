@@ -165,7 +165,7 @@ function refine(
         1.01 * (ex * Math.abs(dx) + ey * Math.abs(dy) + ez * Math.abs(dz))) +
     1e-300;
   // The start's side: P′ < 0 before the midpoint (the smaller root), > 0 after.
-  if (!(side * dP > errDP)) return;
+  if (!(side * dP > 4 * errDP)) return;
   const adP = Math.abs(dP);
   const dLo = adP - errDP;
   // x = t0 − root: P′/A = 2x − g (smaller root) or 2x + g (larger), so |x| ≤ bracket/2.
@@ -174,10 +174,15 @@ function refine(
     qHi = (adP + errDP) * invA * (1 + 6 * u);
   const xb = 0.5 * Math.max(Math.abs(qHi - gLo), Math.abs(gHi - qLo)) * K;
   if (!(4 * xb < gLo)) return;
-  const delta = -P / dP;
+  // One division: δ = −P·(1/P′) (two roundings, counted as 2u|δ|), and 1/(|P′| − errP′)
+  // ≤ |1/P′|(1 + u)/(1 − ε) ≤ |1/P′|(1 + 2ε + 2u) for ε = errP′/|P′| < ¼ (the side test above).
+  const inv = 1 / dP;
+  const delta = -P * inv;
   const t = t0 + delta;
+  const ainvLo = Math.abs(inv) * (1 + 2 * (errDP / adP) + 2 * u);
   // Newton's own remainder A x²/P′, then P's and P′'s errors through the step.
-  const E = ((A * xb * xb + errP + Math.abs(delta) * errDP) / dLo + u * Math.abs(delta) + u * Math.abs(t)) * K + 1e-290;
+  const E =
+    ((A * xb * xb + errP + Math.abs(delta) * errDP) * ainvLo + 2 * u * Math.abs(delta) + u * Math.abs(t)) * K + 1e-290;
   if (!(E <= 3 * u * (Math.abs(t) - E))) return;
   RT[0] = t + 0;
   RT[1] = E;
@@ -220,34 +225,40 @@ export function sphereRobust(
     const l2 = lx * lx + ly * ly + lz * lz;
     // Every input finite, r > 0, and magnitudes where the relative bounds hold
     // (underflow elsewhere errs by under 1e-300, far below R·γ(24)); else exact decides.
+    // Magnitudes where the relative bounds hold (underflow elsewhere errs by under
+    // 1e-300, far below R·γ(24)); else exact decides.
+    const scaled = A > 1e-100 && A < 1e100 && ff < 1e100 && rr > 1e-100 && rr < 1e100;
+    // A clear miss stops before the square roots: |l̂ − |l|| ≤ γ(24)(|f| + R) ≤ γ(24)(|f|² + 1 + R),
+    // and l2 > (R + that)²(1 + 8u) puts fl(√l2), hence |l|, beyond R. (An infinite input
+    // may stop here too: it is a miss either way; NaN compares false and goes on.)
+    const elCheap = G24 * (ff + 1 + r);
+    if (scaled && s === undefined && l2 > (r + elCheap) * (r + elCheap) * (1 + 8 * u)) {
+      out[k] = Infinity;
+      continue;
+    }
+    // Every input finite (x·0 is 0 only for finite x) and r > 0.
     const finite = ox * 0 + oy * 0 + (oz * 0 + cx * 0) + (cy * 0 + cz * 0 + (A * 0 + r * 0)) === 0;
-    const inRange = finite && A > 1e-100 && A < 1e100 && ff < 1e100 && rr > 1e-100 && rr < 1e100;
+    const inRange = scaled && finite && r > 0;
     let t = Infinity;
     let toExact = !inRange;
     let t0 = NaN,
       t1 = NaN;
     let l = NaN,
       discQ = NaN;
-    // A clear miss stops before the square roots: |l̂ − |l|| ≤ γ(24)(|f| + R) ≤ γ(24)(|f|² + 1 + R),
-    // and l2 > (R + that)²(1 + 8u) puts fl(√l2), hence |l|, beyond R.
-    const elCheap = G24 * (ff + 1 + r);
-    if (inRange && s === undefined && l2 > (r + elCheap) * (r + elCheap) * (1 + 8 * u)) {
-      out[k] = Infinity;
-      continue;
-    }
     if (inRange) {
       l = Math.sqrt(l2);
       discQ = A * (r - l) * (r + l);
-      const el = G24 * (Math.sqrt(ff) + r);
+      // |l|'s bound: the cheap one above when it certifies, else the tighter γ(24)(|f| + R).
+      let el = elCheap;
+      if (!(Math.abs(r - l) > el)) el = G24 * (Math.sqrt(ff) + r);
       if (!(Math.abs(r - l) > el)) toExact = true;
       else if (l < r) {
         // Stable's roots, to start Newton from.
         const sq = Math.sqrt(discQ);
         const q = h >= 0 ? -(h + sq) : sq - h;
-        const ta = C / q + 0,
-          tb = q / A;
-        const lo0 = ta < tb ? ta : tb,
-          hi0 = ta < tb ? tb : ta;
+        // AC ≤ q², so C/q ≤ q/A when q > 0 (h < 0) and the reverse when q < 0: the
+        // smaller root is one division; the larger is formed only when needed.
+        const lo0 = (h >= 0 ? q / A : C / q) + 0;
         // The gap between the roots, g = 2√((R − |l|)(R + |l|)/A) = 2√discQ/A for the
         // exact |l|, bracketed by |l|'s bound: g moves by at most a factor 1 ± el/(R − |l|).
         const invA = 1 / A;
@@ -263,6 +274,7 @@ export function sphereRobust(
           E1 = NaN;
         const needHi = s !== undefined || a0 + E0 < tMin;
         if (a0 === a0 && needHi) {
+          const hi0 = (h >= 0 ? C / q : q / A) + 0;
           refine(hi0, 1, ox, oy, oz, dx, dy, dz, cx, cy, cz, r, A, invA, gLo, gHi);
           a1 = RT[0];
           E1 = RT[1];
