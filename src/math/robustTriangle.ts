@@ -190,7 +190,9 @@ function planeT(
   const errDen = 4.001 * u * (Math.abs(nx * dx) + Math.abs(ny * dy) + Math.abs(nz * dz)) + 1e-300;
   const aden = Math.abs(den);
   if (!(aden > 4 * errDen) || !(aden > 1e-200)) return;
-  const t0 = (nx * qx + ny * qy + nz * qz) / den;
+  // One reciprocal serves t₀, the step and the bounds below.
+  const inv = 1 / den;
+  const t0 = (nx * qx + ny * qy + nz * qz) * inv;
   if (!tame(t0)) return;
   // ρ = e + t₀d − a = t₀d − q, error-free but for one rounding of its lo part: ρ̂ + ρl.
   z = SPLIT * t0;
@@ -264,15 +266,16 @@ function planeT(
     16 * u * anrl +
     1.02 * (Math.abs(nx) * erx + Math.abs(ny) * ery + Math.abs(nz) * erz) +
     1e-300;
-  const delta = -f / den;
+  const delta = -f * inv; // two roundings: 2u|δ| below
   const t = t0 + delta;
+  // 1/(|n·d| − errDen) ≤ |1/den|(1 + u)/(1 − ε) ≤ |1/den|(1 + 2ε + 2u), ε = errDen/|den| < ¼.
+  const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
   // |δ̂ − δ| (f's error and den's, over |n·d|), and the plane's own shift from δn.
-  const denLo = aden - errDen;
-  const errDelta = (u * Math.abs(delta) + (errF + Math.abs(delta) * errDen) / denLo) * K2;
+  const errDelta = (2 * u * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv) * K2;
   const wx = Math.max(Math.abs(e1x), Math.abs(e2x)),
     wy = Math.max(Math.abs(e1y), Math.abs(e2y)),
     wz = Math.max(Math.abs(e1z), Math.abs(e2z));
-  const errPlane = ((dnx * wx + dny * wy + dnz * wz) * (1 + 4 * u)) / denLo;
+  const errPlane = (dnx * wx + dny * wy + dnz * wz) * (1 + 4 * u) * ainv;
   const at = Math.abs(t);
   const E = (u * at + errDelta + errPlane) * K2 + 1e-290;
   if (!(E <= 3 * u * (at - E))) return;
