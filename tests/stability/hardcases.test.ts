@@ -3,7 +3,7 @@
 // stated bounds are held; the textbook's known failures are asserted to still
 // occur, so the lesson stays true; the figures are printed as a table.
 import { afterAll, describe, expect, test } from 'vitest';
-import { traceTriangle } from '../../src/math';
+import { traceTriangle, ulpDistance } from '../../src/math';
 import { measure, sphereFamilies, triangleFamilies, type FamilyStats } from '../../src/bench/hardcases';
 
 const N = 400;
@@ -135,5 +135,55 @@ describe('triangles: robust', () => {
   test('large offsets (1e3–1e12): watertight keeps most verdicts, robust all of them', () => {
     for (const m of ['cramer', 'moller-trumbore', 'watertight'] as const) run('tri-offset', m);
     expect(run('tri-offset', 'watertight').misclassified).toBeLessThanOrEqual(N / 50);
+  });
+});
+
+describe('robust at the edge of its certificates', () => {
+  test('the ordinary scene (20,000 rays each): verdicts exact’s, t within 4 ulps, spheres and triangles', async () => {
+    const { makeScene } = await import('../../src/bench/scene');
+    const { intersectSpheres, intersectTriangles, sphereExact, triangleExact, ulpDistance } =
+      await import('../../src/math');
+    const sc = makeScene(20000);
+    const a = new Float64Array(sc.n),
+      b = new Float64Array(sc.n);
+    for (const kind of ['sphere', 'triangle'] as const) {
+      if (kind === 'sphere') {
+        intersectSpheres(sc.sphereRays, sc.spheres, a, { method: 'robust' });
+        sphereExact(sc.sphereRays, sc.spheres, b, sc.n, 0, Number.MAX_VALUE);
+      } else {
+        intersectTriangles(sc.triangleRays, sc.triangles, a, { method: 'robust' });
+        triangleExact(sc.triangleRays, sc.triangles, b, sc.n, 0, Number.MAX_VALUE, false);
+      }
+      let hits = 0;
+      for (let i = 0; i < sc.n; i++) {
+        expect(a[i] === Infinity, `${kind} ${i}`).toBe(b[i] === Infinity);
+        if (b[i] !== Infinity) {
+          hits++;
+          expect(ulpDistance(a[i], b[i]), `${kind} ${i}`).toBeLessThanOrEqual(4);
+        }
+      }
+      expect(hits).toBeGreaterThan(sc.n / 5);
+    }
+  });
+  test('rays k ulps either side of a shared edge and a vertex (k = 0..64): robust agrees with exact on each', () => {
+    const tri = { a: { x: 0.1, y: -0.3, z: 1.7 }, b: { x: 2.3, y: 0.2, z: 1.1 }, c: { x: 0.4, y: 1.9, z: 0.9 } };
+    const e = { x: 0.7, y: 0.4, z: 9 };
+    let decided = 0;
+    for (const s of [0, 0.37, 1]) {
+      // a point on edge a–b, then nudged k ulps in x and y, either way
+      const px = tri.a.x + s * (tri.b.x - tri.a.x),
+        py = tri.a.y + s * (tri.b.y - tri.a.y),
+        pz = tri.a.z + s * (tri.b.z - tri.a.z);
+      for (let k = -64; k <= 64; k++) {
+        const q = { x: px + k * 2 ** -52 * Math.abs(px), y: py - k * 2 ** -52 * Math.abs(py), z: pz };
+        const ray = { origin: e, direction: { x: q.x - e.x, y: q.y - e.y, z: q.z - e.z } };
+        const x = traceTriangle(ray, tri, { method: 'exact' });
+        const r = traceTriangle(ray, tri, { method: 'robust' });
+        expect(r.hit, `s ${s} k ${k}`).toBe(x.hit);
+        if (x.hit) expect(ulpDistance(r.t, x.t), `s ${s} k ${k}`).toBeLessThanOrEqual(4);
+        decided++;
+      }
+    }
+    expect(decided).toBe(3 * 129);
   });
 });
