@@ -16,6 +16,7 @@ export type {
   SphereTrace,
   TriangleTrace,
   SphereSteps,
+  RobustTier,
   TriangleSteps,
 } from './types';
 export {

@@ -294,7 +294,9 @@ export function sphereRobust(
     if (toExact) {
       // Tier 3: exact (fills the steps with exact's numbers).
       t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
+      if (s !== undefined) s.decidedBy = 'exact';
     } else if (s !== undefined) {
+      s.decidedBy = t0 === t0 ? 'double-double' : 'double';
       s.A = A;
       s.B = 2 * h;
       s.C = C;

@@ -389,11 +389,14 @@ export function triangleRobust(
         }
       }
     }
-    if (!certain) tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-    else if (s !== undefined) {
+    if (!certain) {
+      tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
+      if (s !== undefined) s.decidedBy = 'exact';
+    } else if (s !== undefined) {
       // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
       triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (tier2 === tier2) s.tPlane = tier2 === Infinity ? s.tPlane : tier2;
+      if (tier2 === tier2 && tier2 !== Infinity) s.tPlane = tier2;
+      s.decidedBy = tier2 === tier2 ? 'double-double' : 'double';
     }
     out[m] = tk;
     if (tk !== Infinity) hits++;

@@ -116,6 +116,7 @@ export function createSphereTrace(): SphereTrace {
     point: nanVec(),
     normal: nanVec(),
     invalid: undefined,
+    decidedBy: undefined,
   };
 }
 
@@ -149,6 +150,7 @@ export function createTriangleTrace(): TriangleTrace {
     point: nanVec(),
     normal: nanVec(),
     invalid: undefined,
+    decidedBy: undefined,
   };
 }
 
@@ -164,6 +166,7 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
   out.point.x = out.point.y = out.point.z = NaN;
   out.normal.x = out.normal.y = out.normal.z = NaN;
   out.invalid = invalid;
+  out.decidedBy = undefined;
   return out;
 }
 
@@ -257,6 +260,7 @@ function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Pr
   out.point.x = out.point.y = out.point.z = NaN;
   out.normal.x = out.normal.y = out.normal.z = NaN;
   out.invalid = invalid;
+  out.decidedBy = undefined;
   return out;
 }
 

@@ -43,6 +43,9 @@ export interface TriangleOptions extends TraceOptions {
   cullBackfaces?: boolean;
 }
 
+/** Which of robust's tiers decided (robust only; undefined for the other methods). */
+export type RobustTier = 'double' | 'double-double' | 'exact';
+
 /** Everything one ray–sphere test computed, as the method evaluated it. */
 export interface SphereTrace {
   method: SphereMethod;
@@ -75,6 +78,8 @@ export interface SphereTrace {
   normal: Vec3;
   /** Why the input could not be traced; undefined for valid input. */
   invalid: string | undefined;
+  /** robust: the tier that decided (double: stable's certified verdict; double-double: a certified Newton step; exact). */
+  decidedBy: RobustTier | undefined;
 }
 
 /** Everything one ray–triangle test computed, as the method evaluated it. */
@@ -122,6 +127,8 @@ export interface TriangleTrace {
   normal: Vec3;
   /** Why the input could not be traced; undefined for valid input. */
   invalid: string | undefined;
+  /** robust: the tier that decided (double: certified edge signs; double-double: a certified compensated t; exact). */
+  decidedBy: RobustTier | undefined;
 }
 
 /** Intermediates a sphere method writes when given them (the page's numbers). */
@@ -133,6 +140,7 @@ export interface SphereSteps {
   t0: number;
   t1: number;
   perpDistance: number;
+  decidedBy?: RobustTier;
 }
 
 /** Intermediates a triangle method writes when given them. */
@@ -157,4 +165,5 @@ export interface TriangleSteps {
   k: number;
   l: number;
   M: number;
+  decidedBy?: RobustTier;
 }

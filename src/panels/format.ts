@@ -20,3 +20,10 @@ export function formatNumber(x: number, digits: number): string {
 export function fullValue(x: number): string {
   return Number.isNaN(x) ? 'NaN' : String(x);
 }
+
+/** What robust's deciding tier did, in words (robust only). */
+export const TIER_TEXT: Record<'double' | 'double-double' | 'exact', string> = {
+  double: 'decided in double, with a certified error bound',
+  'double-double': 'a certified Newton step in double-double',
+  exact: 'exact arithmetic (the bounds could not decide)',
+};

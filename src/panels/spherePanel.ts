@@ -7,7 +7,8 @@ import type { SphereTrace } from '../math';
 import { ulpDistance, ulpDistance32 } from '../math';
 import type { AppState } from '../state/state';
 import { visibleRows } from '../state/steps';
-import { h, setText, toggleClass } from './dom';
+import { h, setAttr, setText, toggleClass } from './dom';
+import { TIER_TEXT } from './format';
 import { NumberSlot, VectorSlot } from './number';
 import { QuadraticPlot } from './plot';
 import { tex } from './tex';
@@ -52,6 +53,7 @@ export class SpherePanel {
   private readonly rows: Record<string, Row> = {};
   private readonly stableRow: HTMLElement;
   private readonly errNote: HTMLElement;
+  private readonly tierNote: HTMLElement;
   readonly plot: QuadraticPlot;
 
   constructor() {
@@ -60,6 +62,7 @@ export class SpherePanel {
     const eq = () => h('span', { class: 'eq' }, '=');
     this.caseEl = h('p', { class: 'case', 'data-case': '', 'data-step': 'disc' });
     this.errNote = h('span', { class: 'err-note' });
+    this.tierNote = h('span', { class: 'tier-note', 'data-decided-by': '' });
     this.plot = new QuadraticPlot();
     const rows: [string, HTMLElement][] = [
       ['ray', row('ray', tex('p(t) = e + t\\,d'), h('span', { class: 'vals' }, 'e = ', vec('e'), ', d = ', vec('d')))],
@@ -100,6 +103,7 @@ export class SpherePanel {
           eq(),
           n('t'),
           h('span', { class: 'err' }, ' error vs exact: ', n('tErrorUlps'), ' ulp', this.errNote),
+          this.tierNote,
         ),
       ],
       ['point', row('point', tex('p = e + t\\,d'), eq(), vec('point'))],
@@ -149,6 +153,8 @@ export class SpherePanel {
       this.errNote,
       t.hit !== exact.hit ? ` — the verdict differs from exact (${exact.hit ? 'exact hits' : 'exact misses'})` : '',
     );
+    setText(this.tierNote, t.decidedBy ? ` · robust: ${TIER_TEXT[t.decidedBy]}` : '');
+    setAttr(this.tierNote, 'data-decided-by', t.decidedBy ?? '');
     this.v.point.set(t.point, dg);
     this.v.normal.set(t.normal, dg);
     toggleClass(this.stableRow, 'hidden', t.method === 'textbook');

@@ -7,7 +7,8 @@ import type { TriangleTrace } from '../math';
 import { ulpDistance, ulpDistance32 } from '../math';
 import type { AppState } from '../state/state';
 import { visibleRows } from '../state/steps';
-import { h, setText, toggleClass } from './dom';
+import { h, setAttr, setText, toggleClass } from './dom';
+import { TIER_TEXT } from './format';
 import { NumberSlot } from './number';
 import { tex } from './tex';
 
@@ -175,8 +176,11 @@ export class TrianglePanel {
       this.methodNote,
       t.method === 'cramer'
         ? 'Method: Cramer’s rule, as above.'
-        : `Method: ${t.method}. The matrix shows Shirley’s entries; β, γ, α and t are the ${t.method} method’s.`,
+        : t.method === 'robust'
+          ? `Method: robust — watertight’s edge signs certified in double, t by a certified compensated step, else exact; here: ${t.decidedBy ? TIER_TEXT[t.decidedBy] : '—'}. The matrix shows Shirley’s entries; β, γ, α are exact’s, correctly rounded.`
+          : `Method: ${t.method}. The matrix shows Shirley’s entries; β, γ, α and t are the ${t.method} method’s.`,
     );
+    setAttr(this.methodNote, 'data-decided-by', t.decidedBy ?? '');
     const c = triangleCase(t);
     setText(this.caseEl, c.text);
     this.caseEl.setAttribute('data-case', c.id);

@@ -247,7 +247,7 @@ export const HARD_CASES: HardCase[] = [
   {
     id: 'hc-near-edge',
     label: 'Triangle: two ulps outside an edge',
-    note: 'e.x is 2 ulps past 0.5: exactly, β + γ = 1 + 7·10⁻¹⁷, a miss; cramer and Möller–Trumbore round it to 1 and hit; watertight misses.',
+    note: 'e.x is 2 ulps past 0.5: exactly, β + γ = 1 + 7·10⁻¹⁷, a miss; cramer and Möller–Trumbore round it to 1 and hit; watertight misses; robust’s bound cannot decide, so exact does.',
     e: [0.5000000000000002, 0.5, 1],
     d: [0, 0, -1],
     center: FAR_SPHERE,
