@@ -128,14 +128,29 @@ export function svg(entries: Entry[], title: string): string {
       out.push(`<line x1="${x0}" x2="${x0 + pw}" y1="${Y(r)}" y2="${Y(r)}" stroke="#eee"/>`);
       out.push(`<text x="${x0 - 4}" y="${Y(r) + 3}" text-anchor="end">${r === 1e-4 ? '≤1e-4' : r}</text>`);
     }
-    for (let p = Math.ceil(Math.log10(sMin)); p <= Math.floor(Math.log10(sMax)); p++)
-      out.push(`<text x="${X(10 ** p)}" y="${y0 + ph + 14}" text-anchor="middle">${10 ** p}</text>`);
+    // ticks at 1, 2 and 5 times the powers of ten inside the range
+    for (let p = Math.floor(Math.log10(sMin)); p <= Math.ceil(Math.log10(sMax)); p++)
+      for (const m of [1, 2, 5]) {
+        const v = m * 10 ** p;
+        if (v < sMin || v > sMax) continue;
+        out.push(`<line x1="${X(v)}" x2="${X(v)}" y1="${y0}" y2="${y0 + ph}" stroke="#f3f3f3"/>`);
+        out.push(`<text x="${X(v)}" y="${y0 + ph + 14}" text-anchor="middle">${Number(v.toPrecision(2))}</text>`);
+      }
     const front = [...pareto(es)].sort((a, b) => a.mTestsPerS - b.mTestsPerS);
     if (front.length > 1)
       out.push(
         `<polyline fill="none" stroke="#d55e00" stroke-dasharray="4 3" points="${front.map((e) => `${X(e.mTestsPerS)},${Y(errorRate(e))}`).join(' ')}"/>`,
       );
-    es.forEach((e, idx) => {
+    // Labels: the first of a few spots beside the point that overlaps no label
+    // placed so far, no point and no axis text (widths estimated at 6 px a character).
+    type Box = [number, number, number, number];
+    const boxes: Box[] = es.map((e) => {
+      const x = X(e.mTestsPerS),
+        y = Y(errorRate(e));
+      return [x - 6, y - 6, x + 6, y + 6];
+    });
+    const hit = (b: Box) => boxes.some((o) => b[0] < o[2] && b[2] > o[0] && b[1] < o[3] && b[3] > o[1]);
+    for (const e of es) {
       const x = X(e.mTestsPerS),
         y = Y(errorRate(e));
       const peer = e.name.startsWith('three.js');
@@ -143,9 +158,25 @@ export function svg(entries: Entry[], title: string): string {
       out.push(
         `<circle cx="${x}" cy="${y}" r="5" fill="${peer ? '#cc79a7' : e.name.includes('float32') ? '#e69f00' : '#0072b2'}" stroke="${onFront ? '#d55e00' : 'none'}" stroke-width="2"/>`,
       );
-      // alternate labels above and below, so neighbours do not overprint
-      out.push(`<text x="${x + 7}" y="${idx % 2 ? y + 15 : y - 7}">${esc(e.name)}</text>`);
-    });
+      const w = 6 * e.name.length;
+      const spots: [number, number, 'start' | 'end'][] = [
+        [x + 8, y - 8, 'start'],
+        [x + 8, y + 16, 'start'],
+        [x - 8, y - 8, 'end'],
+        [x - 8, y + 16, 'end'],
+        [x + 8, y - 22, 'start'],
+        [x + 8, y + 30, 'start'],
+        [x - 8, y - 22, 'end'],
+        [x - 8, y + 30, 'end'],
+      ];
+      const inside = (b: Box) => b[0] >= x0 + 2 && b[2] <= x0 + pw - 2 && b[1] >= y0 + 2 && b[3] <= y0 + ph - 2;
+      const box = ([lx, ly, a]: [number, number, 'start' | 'end']): Box =>
+        a === 'start' ? [lx, ly - 10, lx + w, ly + 2] : [lx - w, ly - 10, lx, ly + 2];
+      const spot =
+        spots.find((sp) => inside(box(sp)) && !hit(box(sp))) ?? spots.find((sp) => !hit(box(sp))) ?? spots[0];
+      boxes.push(box(spot));
+      out.push(`<text x="${spot[0]}" y="${spot[1]}" text-anchor="${spot[2]}">${esc(e.name)}</text>`);
+    }
   });
   out.push(
     `<text x="${pad}" y="${H - 8}" fill="#555">blue: float64 · orange: float32 · pink: three.js's Ray · ringed and joined: the Pareto front</text>`,
