@@ -1,11 +1,11 @@
 import { defineConfig } from 'vitest/config';
-import { contentSecurityPolicy, katexWoff2Only } from './build/plugins.ts';
+import { contentSecurityPolicy, katexAtBuildTime, katexWoff2Only } from './build/plugins.ts';
 
 // The page (index.html) and the example deck (deck.html) for `vite build`;
 // the single-file offline versions come from vite.single.config.ts.
 export default defineConfig({
   base: './',
-  plugins: [katexWoff2Only(), contentSecurityPolicy()],
+  plugins: [katexAtBuildTime(), katexWoff2Only(), contentSecurityPolicy()],
   worker: { format: 'es' },
   build: {
     target: 'es2022',

@@ -1,6 +1,6 @@
 import { defineConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
-import { contentSecurityPolicy, katexWoff2Only } from './build/plugins.ts';
+import { contentSecurityPolicy, katexAtBuildTime, katexWoff2Only } from './build/plugins.ts';
 
 // Offline single files: `vite build --config vite.single.config.ts` writes
 // dist-single/index.html (the page) and, with RAYLAB_ENTRY=deck, deck.html —
@@ -10,6 +10,7 @@ const entry = process.env.RAYLAB_ENTRY === 'deck' ? 'deck.html' : 'index.html';
 export default defineConfig({
   base: './',
   plugins: [
+    katexAtBuildTime(),
     katexWoff2Only(),
     viteSingleFile({ removeViteModuleLoader: true }),
     contentSecurityPolicy({ hashes: true }),

@@ -21,13 +21,13 @@ import {
 import { Controls } from './panels/controls';
 import { h, setText } from './panels/dom';
 import { SlipsPanel } from './panels/slipsPanel';
-import { SpeedPanel } from './panels/speedPanel';
-import { CrackPanel } from './panels/crackPanel';
 import { sphereCase, SpherePanel } from './panels/spherePanel';
 import { triangleCase, TrianglePanel } from './panels/trianglePanel';
 import { copyText, KeyStrip, StepBar, valuesAsLatex } from './panels/share';
 import { parseHash, toHash } from './state/hash';
 import { assignState, type AppState } from './state/state';
+import { SpeedPanel } from './panels/speedPanel';
+import { CrackPanel } from './panels/crackPanel';
 import { STEPS } from './state/steps';
 import type { HandleKey, Handles } from './scene/handles';
 import type { SceneView } from './scene/view';
@@ -57,15 +57,17 @@ function retrace(s: AppState): void {
   sphere.radius = s.radius;
   sphereOpts.method = s.sphereMethod;
   sphereOpts.precision = s.precision;
+  sphereOpts.tMin = exactSphereOpts.tMin = s.tMin;
   traceSphere(ray, sphere, sphereOpts, sphereTrace);
   traceSphere(ray, sphere, exactSphereOpts, sphereExact);
   triOpts.method = s.triangleMethod;
   triOpts.precision = s.precision;
   triOpts.cullBackfaces = cramerOpts.cullBackfaces = exactTriOpts.cullBackfaces = s.cullBackfaces;
+  triOpts.tMin = cramerOpts.tMin = exactTriOpts.tMin = s.tMin;
   traceTriangle(ray, triangle, triOpts, triTrace);
   traceTriangle(ray, triangle, cramerOpts, triCramer);
   traceTriangle(ray, triangle, exactTriOpts, triExact);
-  computeSlips(ray, sphere, triangle, sphereTrace, triCramer, 0, slips);
+  computeSlips(ray, sphere, triangle, sphereTrace, triCramer, s.tMin, slips);
 }
 
 // ---- the page ---------------------------------------------------------------

@@ -18,7 +18,8 @@ type Setting =
       options: { value: string; label: string; disabled?: string }[];
     }
   | { key: keyof AppState; label: string; kind: 'number'; min: number; max: number; step: number }
-  | { key: keyof AppState; label: string; kind: 'checkbox' };
+  | { key: keyof AppState; label: string; kind: 'checkbox' }
+  | { key: keyof AppState; label: string; kind: 'real'; limit: number };
 
 const unavailable = 'arrives with the precision work';
 
@@ -71,6 +72,7 @@ export const SETTINGS: Setting[] = [
     ],
   },
   { key: 'cullBackfaces', label: 'Cull back faces', kind: 'checkbox' },
+  { key: 'tMin', label: 'tMin', kind: 'real', limit: COORD_LIMIT },
 ];
 
 export interface ControlCallbacks {
@@ -280,6 +282,20 @@ export class Controls {
           (this.state as unknown as Record<string, unknown>)[s.key] = n;
           this.cb.onChange(true);
         } else this.sync();
+      });
+    } else if (s.kind === 'real') {
+      // Any number, typed (1e-9 included): parsed as a number, never as markup.
+      input = h('input', { id, type: 'text', inputmode: 'decimal', size: 8, spellcheck: 'false' });
+      input.addEventListener('change', () => {
+        const n = parseNumber(input.value);
+        if (n !== undefined && Math.abs(n) <= s.limit) {
+          (this.state as unknown as Record<string, unknown>)[s.key] = n;
+          input.removeAttribute('aria-invalid');
+          this.cb.onChange(true);
+        } else {
+          input.setAttribute('aria-invalid', 'true');
+          this.sync();
+        }
       });
     } else {
       input = h('input', { id, type: 'checkbox' });

@@ -57,10 +57,10 @@ export class TrianglePanel {
     const n = (q: string) => (this.s[q] = new NumberSlot(q)).el;
     const eq = () => h('span', { class: 'eq' }, '=');
     const cell = (letter: string) => h('span', { class: 'cell' }, h('span', { class: 'letter' }, letter), n(letter));
-    const check = (key: string, texSrc: string) => {
+    const check = (key: string, formula: HTMLElement) => {
       const mark = h('span', { class: 'mark', 'aria-hidden': 'true' }, '');
       const status = h('span', { class: 'sr-only' });
-      const el = h('li', { class: 'check', 'data-check': key }, mark, tex(texSrc), status);
+      const el = h('li', { class: 'check', 'data-check': key }, mark, formula, status);
       this.checks[key] = { el, mark, status };
       return el;
     };
@@ -131,11 +131,11 @@ export class TrianglePanel {
       h(
         'ul',
         { class: 'checks', 'data-step': 'checks', 'aria-label': 'Inside test' },
-        check('beta', '\\beta \\ge 0'),
-        check('gamma', '\\gamma \\ge 0'),
-        check('sum', '\\beta + \\gamma \\le 1'),
-        check('range', 't \\in [t_{\\min}, t_{\\max}]'),
-        check('face', '\\text{face kept (culling)}'),
+        check('beta', tex('\\beta \\ge 0')),
+        check('gamma', tex('\\gamma \\ge 0')),
+        check('sum', tex('\\beta + \\gamma \\le 1')),
+        check('range', tex('t \\in [t_{\\min}, t_{\\max}]')),
+        check('face', tex('\\text{face kept (culling)}')),
       ),
       h(
         'div',

@@ -95,6 +95,10 @@ export function parseHash(hash: string, base: AppState = defaultState()): Parsed
       const n = parseNumber(raw);
       if (n !== 0 && n !== 0.1 && n !== 0.5) bad('0, 0.1 or 0.5');
       else state.snap = n;
+    } else if (key === 'tMin') {
+      const n = parseNumber(raw);
+      if (n === undefined || Math.abs(n) > COORD_LIMIT) bad(`a number within ±${COORD_LIMIT}`);
+      else state.tMin = n;
     } else if (key === 'cull') {
       if (raw === '1' || raw === '0') state.cullBackfaces = raw === '1';
       else bad('0 or 1');
@@ -135,6 +139,7 @@ export function toHash(s: AppState): string {
   ];
   if (s.snap) parts.push(`snap=${s.snap}`);
   if (s.cullBackfaces) parts.push('cull=1');
+  if (s.tMin) parts.push(`tMin=${s.tMin}`);
   if (s.step) parts.push(`step=${s.step}`);
   if (s.embed) parts.push('embed=1');
   if (s.lecture) parts.push('lecture=1');

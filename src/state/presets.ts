@@ -16,6 +16,8 @@ export interface Preset {
   a?: V;
   b?: V;
   c?: V;
+  /** Hits count for t ≥ tMin (0 unless given). */
+  tMin?: number;
 }
 
 // The triangle of the triangle presets: in the plane z = −3, front face towards +z,
@@ -245,6 +247,58 @@ export const HARD_CASES: HardCase[] = [
     view: 'sphere',
   },
   {
+    id: 'hc-surface-spawn',
+    label: 'Spawned on the surface, float32',
+    note: 'e is on the sphere (to rounding) and d points out: stable in float32 finds t = 3·10⁻⁸ and hits its own starting point; exact says e is just outside and misses. Set tMin to 1e-4 and the self-hit is gone.',
+    e: [0.352, 0.936, 0],
+    d: [0.352, 0.936, 0],
+    center: [0, 0, 0],
+    radius: 1,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float32',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-inside',
+    label: 'Origin inside',
+    note: 'C < 0: one root behind e, one ahead; the hit is the exit, t = t₁. Every method keeps the verdict.',
+    e: [0.3, -0.2, 0.1],
+    d: [1, 0.5, -0.25],
+    center: [0, 0, 0],
+    radius: 2,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float64',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-behind',
+    label: 'Sphere behind the ray',
+    note: 'Both roots are negative: the line meets the sphere behind e, so the ray misses.',
+    e: [0, 0, 5],
+    d: [0, 0, 1],
+    center: [0, 0, 0],
+    radius: 1,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float64',
+    view: 'sphere',
+  },
+  {
+    id: 'hc-scaled-d',
+    label: '|d| = 10⁻¹⁶⁰',
+    note: 'd·d = 10⁻³²⁰ is subnormal, with 20 bits left: textbook misses, stable is off by 4 parts in 10⁶; robust and exact hit at t = 4·10¹⁶⁰ (t is in units of d).',
+    e: [0, 0, 5],
+    d: [0, 0, -1e-160],
+    center: [0, 0, 0],
+    radius: 1,
+    ...FAR_TRI,
+    sphereMethod: 'stable',
+    precision: 'float64',
+    view: 'sphere',
+  },
+  {
     id: 'hc-near-edge',
     label: 'Triangle: two ulps outside an edge',
     note: 'e.x is 2 ulps past 0.5: exactly, β + γ = 1 + 7·10⁻¹⁷, a miss; cramer and Möller–Trumbore round it to 1 and hit; watertight misses; robust’s bound cannot decide, so exact does.',
@@ -274,6 +328,36 @@ export const HARD_CASES: HardCase[] = [
     precision: 'float64',
     view: 'triangle',
   },
+  {
+    id: 'hc-sliver',
+    label: 'Triangle: a sliver 10⁻¹³ wide',
+    note: 'The ray hits inside a needle-thin triangle (exact: t = 1): watertight and cramer both miss it; robust hits.',
+    e: [-6.583109361722927, 1.7093649895103291, 3.787389579499702],
+    d: [2.7484218921958776, -4.1594467085958975, -3.338439782420701],
+    center: FAR_SPHERE,
+    radius: 1,
+    a: [-3.8346874695271254, -2.450081719085574, 0.4489497970789671],
+    b: [-3.834687469527013, -2.450081719085567, 0.44894979707901655],
+    c: [-3.834687469527057, -2.4500817190855635, 0.4489497970790016],
+    triangleMethod: 'watertight',
+    precision: 'float64',
+    view: 'triangle',
+  },
+  {
+    id: 'hc-tri-offset-32',
+    label: 'Triangle far from the origin, float32',
+    note: 'At z ≈ 1.3·10⁸ float32’s spacing is 8, larger than the triangle: every float32 method misses a ray exact hits.',
+    e: [-101697.3781455078, -3686.462466506763, -125935969.17236207],
+    d: [-0.6305574654543307, -2.6770731181395604, -9.614347442984581],
+    center: FAR_SPHERE,
+    radius: 1,
+    a: [-101699.26324466878, -3691.400569527671, -125935977.60968232],
+    b: [-101696.73109300138, -3693.659742734656, -125935978.71492043],
+    c: [-101697.94369614572, -3688.9264033411446, -125935978.86557125],
+    triangleMethod: 'watertight',
+    precision: 'float32',
+    view: 'triangle',
+  },
 ];
 
 export function applyHardCase(state: AppState, h: HardCase): void {
@@ -298,4 +382,5 @@ export function applyPreset(state: AppState, p: Preset): void {
   put('b', p.b);
   put('c', p.c);
   if (p.radius !== undefined) state.radius = p.radius;
+  state.tMin = p.tMin ?? 0;
 }

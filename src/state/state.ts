@@ -23,6 +23,8 @@ export interface AppState {
   /** Grid snapping for drags and nudges: 0 (off), 0.1 or 0.5. */
   snap: number;
   cullBackfaces: boolean;
+  /** Hits count for t ≥ tMin (a spawned ray's ε); 0 by default. */
+  tMin: number;
   /** Step mode (the slides issue); 0 shows everything. */
   step: number;
   embed: boolean;
@@ -52,6 +54,7 @@ export function defaultState(): AppState {
     digits: 6,
     snap: 0,
     cullBackfaces: false,
+    tMin: 0,
     step: 0,
     embed: false,
     lecture: false,
@@ -77,6 +80,7 @@ export function assignState(to: AppState, from: AppState): void {
   to.digits = from.digits;
   to.snap = from.snap;
   to.cullBackfaces = from.cullBackfaces;
+  to.tMin = from.tMin;
   to.step = from.step;
   to.embed = from.embed;
   to.lecture = from.lecture;

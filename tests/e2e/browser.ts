@@ -76,6 +76,7 @@ export interface StateJSON {
   triangleMethod: string;
   precision?: string;
   cullBackfaces: boolean;
+  tMin?: number;
 }
 
 export function pageState(page: Page): Promise<StateJSON> {

@@ -17,12 +17,18 @@ export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>;
   const tri = { a: s.a, b: s.b, c: s.c };
   const precision = (s.precision ?? 'float64') as Precision;
   const ulp = precision === 'float32' ? ulpDistance32 : ulpDistance;
-  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod, precision });
-  const sx = traceSphere(ray, sph, { method: 'exact' });
+  const tMin = s.tMin ?? 0;
+  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod, precision, tMin });
+  const sx = traceSphere(ray, sph, { method: 'exact', tMin });
   const cull = s.cullBackfaces;
-  const tt = traceTriangle(ray, tri, { method: s.triangleMethod as TriangleMethod, precision, cullBackfaces: cull });
-  const tc = traceTriangle(ray, tri, { method: 'cramer', cullBackfaces: cull });
-  const tx = traceTriangle(ray, tri, { method: 'exact', cullBackfaces: cull });
+  const tt = traceTriangle(ray, tri, {
+    method: s.triangleMethod as TriangleMethod,
+    precision,
+    cullBackfaces: cull,
+    tMin,
+  });
+  const tc = traceTriangle(ray, tri, { method: 'cramer', cullBackfaces: cull, tMin });
+  const tx = traceTriangle(ray, tri, { method: 'exact', cullBackfaces: cull, tMin });
   const sphere = new Map<string, number>();
   const vec = (m: Map<string, number>, name: string, v: { x: number; y: number; z: number }) => {
     m.set(`${name}.x`, v.x);

@@ -218,7 +218,7 @@ describe('the page', () => {
       await expectPanelsMatchMath(page);
     }
     const hard = await page.$$eval('[data-hard-case]', (els) => els.map((e) => e.getAttribute('data-hard-case')!));
-    expect(hard.length).toBeGreaterThanOrEqual(7);
+    expect(hard.length).toBeGreaterThanOrEqual(13);
     for (const id of hard) {
       await page.click(`[data-hard-case="${id}"]`);
       await settle(page);
@@ -235,6 +235,24 @@ describe('the page', () => {
     await page.click('[data-hard-case="hc-near-edge"]');
     await settle(page);
     expect(await page.textContent('[data-panel="triangle"] .err-note')).toMatch(/exact misses/);
+    // robust on the same ray: the bounds cannot decide, exact does, and the panel says so
+    await page.selectOption('#set-triangleMethod', 'robust');
+    await settle(page);
+    expect(await page.getAttribute('[data-panel="triangle"] [data-quantity="t"]', 'data-value')).toBe('NaN');
+    expect(await page.getAttribute('[data-panel="triangle"] .method-note', 'data-decided-by')).toBe('exact');
+    // a ray spawned on the surface hits itself in float32 until tMin says otherwise
+    await page.click('[data-hard-case="hc-surface-spawn"]');
+    await settle(page);
+    const t = Number(await page.getAttribute('[data-panel="sphere"] [data-quantity="t"]', 'data-value'));
+    expect(t).toBeGreaterThan(0);
+    expect(t).toBeLessThan(1e-6);
+    expect(await page.textContent('[data-panel="sphere"] .err-note')).toMatch(/exact misses/);
+    await page.fill('#set-tMin', '1e-4');
+    await page.press('#set-tMin', 'Enter');
+    await settle(page);
+    expect(await page.getAttribute('[data-panel="sphere"] [data-quantity="t"]', 'data-value')).toBe('NaN');
+    await expectPanelsMatchMath(page);
+    expect(await page.evaluate(() => location.hash)).toMatch(/tMin=0\.0001/);
     await page.close();
   });
 

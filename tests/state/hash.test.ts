@@ -28,6 +28,8 @@ describe('parseHash', () => {
     ['sphereMethod=magic', /one of textbook/],
     ['digits=40', /3 to 17/],
     ['view=everything', /one of both/],
+    ['tMin=1e9', /within ±/],
+    ['tMin=abc', /within ±/],
   ])('bad value %s falls back to the default with a notice', (hash, why) => {
     const { state, notices } = parseHash(hash);
     expect(notices).toHaveLength(1);
@@ -36,6 +38,14 @@ describe('parseHash', () => {
     expect(state.e).toEqual(def.e);
     expect(state.radius).toBe(def.radius);
     expect(state.sphereMethod).toBe(def.sphereMethod);
+  });
+  test('tMin: read, written only when set, and round-trips exactly', () => {
+    const { state, notices } = parseHash('#tMin=1e-9');
+    expect(notices).toEqual([]);
+    expect(state.tMin).toBe(1e-9);
+    expect(toHash(state)).toMatch(/&tMin=1e-9(&|$)/);
+    expect(parseHash(toHash(state)).state.tMin).toBe(1e-9);
+    expect(toHash(defaultState())).not.toMatch(/tMin/);
   });
   test('an unknown key is ignored with a notice; a repeated key keeps the first', () => {
     const { state, notices } = parseHash('zoom=3&radius=2&radius=3');
