@@ -59,13 +59,13 @@ export function markdown(entries: Entry[], header: string): string {
     // Triangles add the largest β/γ error (units of u) to each family's cell.
     const tri = kind === 'triangle';
     lines.push(
-      `| method | M tests/s | × three.js | wrong verdicts | ${fams.map((f) => `${f}: wrong / ulps p99 / max${tri ? ' / β,γ u' : ''}`).join(' | ')} |`,
+      `| method | M tests/s | × three.js | wrong verdicts | ${fams.map((f) => `${f}: wrong / t ulps median, p99, max${tri ? ' / β,γ max (u)' : ''}`).join(' | ')} |`,
       `|---|---:|---:|---:|${fams.map(() => '---:').join('|')}|`,
     );
     for (const e of es) {
       const cells = e.families.map(
         (f) =>
-          `${f.misclassified}${f.cracks ? ` (${f.cracks} cracks)` : ''} / ${fmt(f.ulpP99)} / ${fmt(f.ulpMax)}${tri ? ` / ${fmt(f.baryMax)}` : ''}`,
+          `${f.misclassified}${f.cracks ? ` (${f.cracks} cracks)` : ''} / ${fmt(f.ulpMedian)}, ${fmt(f.ulpP99)}, ${fmt(f.ulpMax)}${tri ? ` / ${fmt(f.baryMax)}` : ''}`,
       );
       lines.push(
         `| ${e.name} | ${fmt(e.mTestsPerS)} | ${e.ratio.toFixed(2)} | ${(100 * errorRate(e)).toFixed(2)}% | ${cells.join(' | ')} |`,

@@ -9,9 +9,11 @@
 // 2. one Newton step on P(t) = |f + t d|² − R² from stable's root, with the
 //    residual evaluated almost error-free: f = e − c by TwoSum, t·d by
 //    Dekker/Veltkamp TwoProduct (JavaScript has no FMA), w = f + t d as a
-//    double-double, |w|² − R² summed with TwoSum (dd.ts has the same
-//    transformations; they are written out here, each factor split once,
-//    because calls cost 3× in this loop, measured). For a quadratic the step
+//    double-double, |w|² − R² summed with TwoSum (Knuth's TwoSum, Dekker's
+//    TwoProduct with Veltkamp's 2^27 + 1 split, as in Shewchuk 1997, "Adaptive
+//    precision floating-point arithmetic"; written out inline, each factor
+//    split once: helpers writing their results to a shared array halved the
+//    triangle's tier 2, measured). For a quadratic the step
 //    is exact up to A·x²/|P′| (x the start's distance to the root, bounded
 //    from P′ = A(2x ∓ g) and the gap's bracket) plus P's and P′'s evaluation
 //    errors over |P′|, all counted. t is kept when the total E satisfies
@@ -33,7 +35,7 @@ const gamma = (n: number) => (n * u) / (1 - n * u);
 const G24 = gamma(24);
 const U2 = u * u;
 const K = 1 + 16 * u;
-/** Veltkamp's splitting constant 2^27 + 1 (dd.ts). */
+/** Veltkamp's splitting constant 2^27 + 1: x = hi + lo with 26-bit halves whose products are exact. */
 const SPLIT = 134217729;
 
 /** Magnitudes where the relative bounds hold: no underflow or overflow in squares and products. */
@@ -223,8 +225,6 @@ export function sphereRobust(
       ly = fy - kk * dy,
       lz = fz - kk * dz;
     const l2 = lx * lx + ly * ly + lz * lz;
-    // Every input finite, r > 0, and magnitudes where the relative bounds hold
-    // (underflow elsewhere errs by under 1e-300, far below R·γ(24)); else exact decides.
     // Magnitudes where the relative bounds hold (underflow elsewhere errs by under
     // 1e-300, far below R·γ(24)); else exact decides.
     const scaled = A > 1e-100 && A < 1e100 && ff < 1e100 && rr > 1e-100 && rr < 1e100;

@@ -18,7 +18,7 @@
 //   inside the triangle (and det's sign, for culling, is certain too).
 // Tier 2 (hits): t. e1 = b − a and e2 = c − a are exact double-doubles
 //   (TwoSum); n = e1 × e2 is computed to ~106 bits (Dekker/Veltkamp
-//   TwoProduct, dd.ts) as n̂ + n_l, within 64u²(|p| + |q|) per component of the
+//   TwoProduct) as n̂ + n_l, within 64u²(|p| + |q|) per component of the
 //   exact normal. From t₀ = (n̂·(a − e))/(n̂·d) one Newton step on the plane's
 //   residual f(t) = n·(e + t d − a), with e + t₀d − a formed error-free and
 //   f summed with TwoProduct/TwoSum (Ogita–Rump–Oishi's Dot2): f is linear, so
@@ -54,15 +54,15 @@ const tame = (x: number) => x === 0 || (Math.abs(x) >= 1e-60 && Math.abs(x) <= 1
 /** Tier 2's result: t, or NaN when it cannot certify (module scratch, no allocation). */
 const T2 = new Float64Array(1);
 
-/** Veltkamp's splitting constant 2^27 + 1 (dd.ts). */
+/** Veltkamp's splitting constant 2^27 + 1: x = hi + lo with 26-bit halves whose products are exact. */
 const SPLIT = 134217729;
 
 /**
  * Tier 2: t where the ray meets the plane of a, b, c, certified within 4 ulps
  * of the exact t and clear of tMin and tMax; sets T2[0] to t, Infinity when t
  * is certainly outside [tMin, tMax], or NaN when uncertain. The error-free
- * transformations of dd.ts are written out here with every factor split once
- * (measured: calling them from this function was 3× slower than inline).
+ * transformations (TwoSum, TwoProduct; robust.ts cites them) are written out here with every factor split once
+ * (measured: with helper calls this function ran at half the speed).
  */
 function planeT(
   ox: number,
