@@ -75,7 +75,7 @@ export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = {
   exact: triangleExact,
 };
 
-/** The float32 implementations (exact has none: it is exact). */
+/** The float32 implementations (exact and robust have none: their point is exactness). */
 export const SPHERE_CORES_32: Partial<Record<SphereMethod, SphereCore>> = {
   textbook: sphereTextbook32,
   stable: sphereStable32,
@@ -189,11 +189,7 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
   const core = (f32 ? SPHERE_CORES_32 : SPHERE_CORES)[method];
   const why =
     unavailable(method, precision, SPHERE_METHODS) ??
-    (core === undefined
-      ? f32 && SPHERE_CORES[method]
-        ? `method '${method}' has no float32 version`
-        : `method '${method}' is not implemented yet (it arrives with the precision work)`
-      : undefined);
+    (core === undefined ? `method '${method}' has no float32 version` : undefined);
   resetSphere(trace, method, precision, why);
   if (why !== undefined || core === undefined) return trace;
   if (!resolveRange(options.tMin, options.tMax, range)) {
@@ -282,11 +278,7 @@ export function traceTriangle(
   const core = (f32 ? TRIANGLE_CORES_32 : TRIANGLE_CORES)[method];
   const why =
     unavailable(method, precision, TRIANGLE_METHODS) ??
-    (core === undefined
-      ? f32 && TRIANGLE_CORES[method]
-        ? `method '${method}' has no float32 version`
-        : `method '${method}' is not implemented yet (it arrives with the precision work)`
-      : undefined);
+    (core === undefined ? `method '${method}' has no float32 version` : undefined);
   resetTriangle(trace, method, precision, why);
   if (why !== undefined || core === undefined) return trace;
   if (!resolveRange(options.tMin, options.tMax, range)) {

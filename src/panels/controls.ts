@@ -3,7 +3,7 @@
 // buttons. Every control writes to the state through `onChange` and nothing
 // else; text typed by the user is parsed as a number, never as HTML.
 
-import { SPHERE_CORES, SPHERE_METHODS, TRIANGLE_CORES, TRIANGLE_METHODS } from '../math';
+import { SPHERE_METHODS, TRIANGLE_METHODS } from '../math';
 import { COORD_LIMIT, parseNumber } from '../state/hash';
 import { applyHardCase, applyPreset, HARD_CASES, PRESETS } from '../state/presets';
 import type { AppState, PointKey } from '../state/state';
@@ -21,25 +21,19 @@ type Setting =
   | { key: keyof AppState; label: string; kind: 'checkbox' }
   | { key: keyof AppState; label: string; kind: 'real'; limit: number };
 
-const unavailable = 'arrives with the precision work';
-
 /** The settings, as data; the controls are generated from this list. */
 export const SETTINGS: Setting[] = [
   {
     key: 'sphereMethod',
     label: 'Sphere method',
     kind: 'select',
-    options: SPHERE_METHODS.map((m) => ({ value: m, label: m, disabled: SPHERE_CORES[m] ? undefined : unavailable })),
+    options: SPHERE_METHODS.map((m) => ({ value: m, label: m })),
   },
   {
     key: 'triangleMethod',
     label: 'Triangle method',
     kind: 'select',
-    options: TRIANGLE_METHODS.map((m) => ({
-      value: m,
-      label: m,
-      disabled: TRIANGLE_CORES[m] ? undefined : unavailable,
-    })),
+    options: TRIANGLE_METHODS.map((m) => ({ value: m, label: m })),
   },
   {
     key: 'precision',
