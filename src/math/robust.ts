@@ -41,7 +41,8 @@ const SPLIT = 134217729;
 /** Magnitudes where the relative bounds hold: no underflow or overflow in squares and products. */
 const tame = (x: number) => x === 0 || (Math.abs(x) > 1e-100 && Math.abs(x) < 1e100);
 
-/** refine()'s result: [t, E], t NaN when uncertain (module scratch: no allocation per ray). */
+/** refine()'s inputs [t0, A, 1/A, gLo, gHi] and result [t, E], t NaN when uncertain (module scratch: no allocation per ray). */
+const RIN = new Float64Array(5);
 const RT = new Float64Array(2);
 
 /**
@@ -50,24 +51,24 @@ const RT = new Float64Array(2);
  * gap between the roots g ∈ [gLo, gHi]. Writes t and its bound E to RT, or
  * NaN when it cannot certify.
  */
-function refine(
-  t0: number,
-  side: number,
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  r: number,
-  A: number,
-  invA: number,
-  gLo: number,
-  gHi: number,
-): void {
+function refine(x: Float64Array, i: number, prim: Float64Array, j: number, side: number): void {
+  // Inputs from the arrays and from RIN, not as arguments: a call passing
+  // doubles boxes each one (measured on the triangle's tier 2: half its cost).
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const cx = prim[j],
+    cy = prim[j + 1],
+    cz = prim[j + 2],
+    r = prim[j + 3];
+  const t0 = RIN[0],
+    A = RIN[1],
+    invA = RIN[2],
+    gLo = RIN[3],
+    gHi = RIN[4];
   RT[0] = NaN;
   if (!tame(t0)) return;
   // f = e − c exactly (TwoSum), d and R² split exactly.
@@ -267,7 +268,12 @@ export function sphereRobust(
         const gLo = g * (1 - rel) * (1 - 10 * u),
           gHi = g * (1 + rel) * (1 + 10 * u);
         // The smaller root first; the larger only when the smaller is before tMin (or for a trace).
-        refine(lo0, -1, ox, oy, oz, dx, dy, dz, cx, cy, cz, r, A, invA, gLo, gHi);
+        RIN[0] = lo0;
+        RIN[1] = A;
+        RIN[2] = invA;
+        RIN[3] = gLo;
+        RIN[4] = gHi;
+        refine(rays, i, spheres, j, -1);
         const a0 = RT[0],
           E0 = RT[1];
         let a1 = NaN,
@@ -275,7 +281,8 @@ export function sphereRobust(
         const needHi = s !== undefined || a0 + E0 < tMin;
         if (a0 === a0 && needHi) {
           const hi0 = (h >= 0 ? C / q : q / A) + 0;
-          refine(hi0, 1, ox, oy, oz, dx, dy, dz, cx, cy, cz, r, A, invA, gLo, gHi);
+          RIN[0] = hi0;
+          refine(rays, i, spheres, j, 1);
           a1 = RT[0];
           E1 = RT[1];
         }

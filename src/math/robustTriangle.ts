@@ -29,9 +29,9 @@
 //   ulps of exact's correctly rounded t. tMin and tMax must clear t by E.
 // Tier 3: exact (exact.ts) for the rest: rays through an edge or a vertex
 //   (a zero edge function is never certified), rays within the bounds of one,
-//   rays nearly parallel to the plane, slivers, t at tMin or tMax, and inputs
-//   outside |x| ≤ 1e60 or with nonzero parts under 1e-60, where underflow
-//   would void the relative bounds (absolute slack terms cover the rest).
+//   rays nearly parallel to the plane, slivers, t at tMin or tMax, inputs
+//   whose magnitudes sum to 1e60 or more, and |n·d| ≤ 1e-100 (absolute slack
+//   terms in every bound cover underflow).
 //
 // Stated bound: the verdict is exact's (closed triangle: the boundary hits),
 // t is within 4 ulps of exact's correctly rounded t; in a trace β, γ, α are
@@ -48,9 +48,6 @@ const K1 = u * (1 + 8 * u);
 const K2 = 1 + 16 * u;
 const U2 = u * u;
 
-/** |x| is 0 or within [1e-60, 1e60]: no underflow or overflow in tier 2's products. */
-const tame = (x: number) => x === 0 || (Math.abs(x) >= 1e-60 && Math.abs(x) <= 1e60);
-
 /** Tier 2's result: t, or NaN when it cannot certify (module scratch, no allocation). */
 const T2 = new Float64Array(1);
 
@@ -64,26 +61,24 @@ const SPLIT = 134217729;
  * transformations (TwoSum, TwoProduct; robust.ts cites them) are written out here with every factor split once
  * (measured: with helper calls this function ran at half the speed).
  */
-function planeT(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  ax: number,
-  ay: number,
-  az: number,
-  bx: number,
-  by: number,
-  bz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  tMin: number,
-  tMax: number,
-): void {
+function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin: number, tMax: number): void {
   T2[0] = NaN;
+  // Read from the arrays here: a call passing 15 doubles would box each one (measured: half the cost of this tier).
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const ax = prim[j],
+    ay = prim[j + 1],
+    az = prim[j + 2],
+    bx = prim[j + 3],
+    by = prim[j + 4],
+    bz = prim[j + 5],
+    cx = prim[j + 6],
+    cy = prim[j + 7],
+    cz = prim[j + 8];
   let z: number, w: number;
   // Edges and q = a − e as exact double-doubles (TwoSum: hi + lo).
   const e1x = bx - ax;
@@ -113,21 +108,27 @@ function planeT(
   const qz = az - oz;
   w = qz - az;
   const qzl = az - (qz - w) + (-oz - w);
-  if (!(
-    tame(e1x) &&
-    tame(e1y) &&
-    tame(e1z) &&
-    tame(e2x) &&
-    tame(e2y) &&
-    tame(e2z) &&
-    tame(qx) &&
-    tame(qy) &&
-    tame(qz) &&
-    tame(dx) &&
-    tame(dy) &&
-    tame(dz)
-  ))
-    return;
+  // Magnitudes: the inputs sum under 1e60 (NaN and ∞ fail here), so products
+  // of up to four of them stay finite; an underflow errs by at most 2⁻¹⁰⁷⁴ per
+  // operation, which the 1e-300 slacks below cover (every later product carries
+  // them through the bounds explicitly), and |n·d| > 1e-100 keeps the division tame.
+  const big =
+    Math.abs(ox) +
+    Math.abs(oy) +
+    Math.abs(oz) +
+    Math.abs(dx) +
+    Math.abs(dy) +
+    Math.abs(dz) +
+    Math.abs(ax) +
+    Math.abs(ay) +
+    Math.abs(az) +
+    Math.abs(bx) +
+    Math.abs(by) +
+    Math.abs(bz) +
+    Math.abs(cx) +
+    Math.abs(cy) +
+    Math.abs(cz);
+  if (!(big < 1e60)) return;
   // Veltkamp splits of the edge components (hi: 26 bits, lo: the rest).
   z = SPLIT * e1x;
   const e1xh = z - (z - e1x),
@@ -189,11 +190,11 @@ function planeT(
   const den = nx * dx + ny * dy + nz * dz;
   const errDen = 4.001 * u * (Math.abs(nx * dx) + Math.abs(ny * dy) + Math.abs(nz * dz)) + 1e-300;
   const aden = Math.abs(den);
-  if (!(aden > 4 * errDen) || !(aden > 1e-200)) return;
+  if (!(aden > 4 * errDen) || !(aden > 1e-100)) return;
   // One reciprocal serves t₀, the step and the bounds below.
   const inv = 1 / den;
   const t0 = (nx * qx + ny * qy + nz * qz) * inv;
-  if (!tame(t0)) return;
+  if (!(Math.abs(t0) < 1e100)) return;
   // ρ = e + t₀d − a = t₀d − q, error-free but for one rounding of its lo part: ρ̂ + ρl.
   z = SPLIT * t0;
   const th = z - (z - t0),
@@ -206,7 +207,7 @@ function planeT(
   const rx = p - qx;
   w = rx - p;
   const rxl = p - (rx - w) + (-qx - w) + pl - qxl;
-  const erx = 2.01 * U2 * (Math.abs(rx) + Math.abs(p) + Math.abs(qx));
+  const erx = 2.01 * U2 * (Math.abs(rx) + Math.abs(p) + Math.abs(qx)) + 1e-300;
   z = SPLIT * dy;
   hh = z - (z - dy);
   ll = dy - hh;
@@ -215,7 +216,7 @@ function planeT(
   const ry = p - qy;
   w = ry - p;
   const ryl = p - (ry - w) + (-qy - w) + pl - qyl;
-  const ery = 2.01 * U2 * (Math.abs(ry) + Math.abs(p) + Math.abs(qy));
+  const ery = 2.01 * U2 * (Math.abs(ry) + Math.abs(p) + Math.abs(qy)) + 1e-300;
   z = SPLIT * dz;
   hh = z - (z - dz);
   ll = dz - hh;
@@ -224,7 +225,7 @@ function planeT(
   const rz = p - qz;
   w = rz - p;
   const rzl = p - (rz - w) + (-qz - w) + pl - qzl;
-  const erz = 2.01 * U2 * (Math.abs(rz) + Math.abs(p) + Math.abs(qz));
+  const erz = 2.01 * U2 * (Math.abs(rz) + Math.abs(p) + Math.abs(qz)) + 1e-300;
   // f = (n̂ + nl)·(ρ̂ + ρl) (Ogita–Rump–Oishi's Dot2: the products n̂ᵢρ̂ᵢ and their
   // sum error-free, the lo terms in double).
   z = SPLIT * nx;
@@ -381,7 +382,7 @@ export function triangleRobust(
       if (cull && neg === 7)
         certain = true; // back face, culled
       else {
-        planeT(ox, oy, oz, dx, dy, dz, ax, ay, az, bx, by, bz, cx, cy, cz, tMin, tMax);
+        planeT(rays, ri, tris, pj, tMin, tMax);
         tier2 = T2[0];
         if (tier2 === tier2) {
           certain = true;

@@ -2,7 +2,7 @@
 // is known by hand. (The tiers' bounds are held in tests/stability and the
 // fuzz tests; here, that each tier is reached and says so.)
 import { describe, expect, test } from 'vitest';
-import { traceSphere, traceTriangle } from '../../src/math';
+import { traceSphere, traceTriangle, ulpDistance } from '../../src/math';
 
 const v = (x: number, y: number, z: number) => ({ x, y, z });
 const ray = (e: [number, number, number], d: [number, number, number]) => ({ origin: v(...e), direction: v(...d) });
@@ -57,5 +57,25 @@ describe('robust triangle', () => {
     expect(t.hit).toBe(false);
     expect(t.culled).toBe(true);
     expect(t.decidedBy).toBe('double');
+  });
+});
+
+describe('robust across scales (the whole scene times 10^k, k = −300..300): exact’s verdicts, t within 4 ulps', () => {
+  const ks = Array.from({ length: 61 }, (_, i) => -300 + 10 * i);
+  test.each(ks)('10^%i', (k) => {
+    const s = 10 ** k;
+    const sc = (x: number, y: number, z: number) => v(x * s, y * s, z * s);
+    // a triangle hit inside and a sphere hit twice; t is scale-free (d scales too)
+    const ray = { origin: sc(0.3, 0.2, 2), direction: sc(0.01, -0.02, -1) };
+    const tri = { a: sc(0, 0, 0), b: sc(1.3, 0.1, 0.2), c: sc(-0.1, 1.1, -0.3) };
+    const sph = { center: sc(0.2, 0.1, -1), radius: 0.7 * s };
+    for (const [r, x] of [
+      [traceTriangle(ray, tri, { method: 'robust' }), traceTriangle(ray, tri, { method: 'exact' })],
+      [traceSphere(ray, sph, { method: 'robust' }), traceSphere(ray, sph, { method: 'exact' })],
+    ] as const) {
+      expect(r.invalid).toBe(x.invalid);
+      expect(r.hit).toBe(x.hit);
+      if (x.hit) expect(ulpDistance(r.t, x.t)).toBeLessThanOrEqual(4);
+    }
   });
 });
