@@ -38,6 +38,37 @@ function pairInChild(kind: 'sphere' | 'triangle', m: M): PairTiming {
   return JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming;
 }
 
+// robust against the method it refines (stable, watertight): the precision
+// issue's throughput target is a fraction of that base, timed here directly.
+const baseArg = process.argv.indexOf('--base');
+if (baseArg >= 0) {
+  const kind = process.argv[baseArg + 1];
+  const [t] =
+    kind === 'sphere'
+      ? timePairs(
+          { name: 'stable', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'stable' }) },
+          [{ name: 'robust', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'robust' }) }],
+          n,
+          rounds,
+        )
+      : timePairs(
+          {
+            name: 'watertight',
+            run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'watertight' }),
+          },
+          [
+            {
+              name: 'robust',
+              run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'robust' }),
+            },
+          ],
+          n,
+          rounds,
+        );
+  console.log(JSON.stringify(t));
+  process.exit(0);
+}
+
 const pairArg = process.argv.indexOf('--pair');
 if (pairArg >= 0) {
   const [kind, method, precision] = process.argv.slice(pairArg + 1);
@@ -79,6 +110,16 @@ function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
 const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
 const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
 
+function baseRatio(kind: 'sphere' | 'triangle'): number {
+  const runs = Array.from({ length: REPEATS }, () => {
+    const r = spawnSync(process.execPath, [process.argv[1], '--base', kind], { encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(`robust vs base (${kind}) failed: ${r.stderr}`);
+    return (JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming).ratio;
+  }).sort((a, b) => a - b);
+  return runs[runs.length >> 1];
+}
+const robustVsBase = { sphere: baseRatio('sphere'), triangle: baseRatio('triangle') };
+
 // Errors on the hard cases.
 const entries = buildEntries(sphereTimes, triangleTimes, 400);
 
@@ -87,13 +128,14 @@ const header = [
   `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (the median of three), the ratio from that pair;`,
   `errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
   `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
+  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, the median of three): sphere robust/stable ${robustVsBase.sphere.toFixed(2)}, triangle robust/watertight ${robustVsBase.triangle.toFixed(2)} (the precision issue's target: 0.60 each).`,
 ].join('\n');
 const md = markdown(entries, header);
 console.log(md);
 mkdirSync('bench-results', { recursive: true });
 writeFileSync(
   'bench-results/report.json',
-  JSON.stringify({ node: process.version, cpu, three: THREE_REVISION, n, rounds, entries }, null, 2),
+  JSON.stringify({ node: process.version, cpu, three: THREE_REVISION, n, rounds, robustVsBase, entries }, null, 2),
 );
 writeFileSync('bench-results/report.md', md + '\n');
 writeFileSync('bench-results/report.svg', svg(entries, 'raylab: speed against wrong verdicts on the hard cases'));

@@ -29,9 +29,9 @@
 //   ulps of exact's correctly rounded t. tMin and tMax must clear t by E.
 // Tier 3: exact (exact.ts) for the rest: rays through an edge or a vertex
 //   (a zero edge function is never certified), rays within the bounds of one,
-//   rays nearly parallel to the plane, slivers, t at tMin or tMax, inputs
-//   whose magnitudes sum to 1e60 or more, and |n·d| ≤ 1e-100 (absolute slack
-//   terms in every bound cover underflow).
+//   rays nearly parallel to the plane, slivers, t at tMin or tMax, vertices
+//   1e59 or more from e, |d| of 1e59 or more, and |n·d| ≤ 1e-100 (absolute
+//   slack terms in every bound cover underflow).
 //
 // Stated bound: the verdict is exact's (closed triangle: the boundary hits),
 // t is within 4 ulps of exact's correctly rounded t; in a trace β, γ, α are
@@ -108,27 +108,11 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const qz = az - oz;
   w = qz - az;
   const qzl = az - (qz - w) + (-oz - w);
-  // Magnitudes: the inputs sum under 1e60 (NaN and ∞ fail here), so products
-  // of up to four of them stay finite; an underflow errs by at most 2⁻¹⁰⁷⁴ per
-  // operation, which the 1e-300 slacks below cover (every later product carries
-  // them through the bounds explicitly), and |n·d| > 1e-100 keeps the division tame.
-  const big =
-    Math.abs(ox) +
-    Math.abs(oy) +
-    Math.abs(oz) +
-    Math.abs(dx) +
-    Math.abs(dy) +
-    Math.abs(dz) +
-    Math.abs(ax) +
-    Math.abs(ay) +
-    Math.abs(az) +
-    Math.abs(bx) +
-    Math.abs(by) +
-    Math.abs(bz) +
-    Math.abs(cx) +
-    Math.abs(cy) +
-    Math.abs(cz);
-  if (!(big < 1e60)) return;
+  // Magnitudes (checked by the caller): the vertices within 1e59 of e and |d|
+  // under 1e59, so products of up to four stay finite; an underflow errs by at
+  // most 2⁻¹⁰⁷⁴ per operation, which the 1e-300 slacks below cover (every later
+  // product carries them through the bounds explicitly), and |n·d| > 1e-100
+  // keeps the division tame.
   // Veltkamp splits of the edge components (hi: 26 bits, lo: the rest).
   z = SPLIT * e1x;
   const e1xh = z - (z - e1x),
@@ -357,17 +341,10 @@ export function triangleRobust(
     // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0. The 1e-307 and
     // 1e-300 cover underflow (each rounding then errs by at most 2⁻¹⁰⁷⁵).
     const nS = Math.abs(Ax) + Math.abs(Ay) + Math.abs(Bx) + Math.abs(By) + Math.abs(Cx) + Math.abs(Cy);
-    const ES =
-      K1 *
-        (nS +
-          Math.abs(Akx) +
-          Math.abs(Aky) +
-          Math.abs(Bkx) +
-          Math.abs(Bky) +
-          Math.abs(Ckx) +
-          Math.abs(Cky) +
-          3 * (Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz))) +
-      1e-307;
+    // Σ|vertex − e| over the nine translated coordinates, kz counted once more in ES.
+    const zS = Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz);
+    const M0 = Math.abs(Akx) + Math.abs(Aky) + Math.abs(Bkx) + Math.abs(Bky) + Math.abs(Ckx) + Math.abs(Cky) + zS;
+    const ES = K1 * (nS + M0 + 2 * zS) + 1e-307;
     const err0 = K2 * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + 1e-300;
     // Certain signs: |Û|(1 − u) > err0, i.e. |U| itself clears the bound (NaN or ∞: never certain).
     const lim = err0 * (1 + 2 * u);
@@ -382,7 +359,10 @@ export function triangleRobust(
       if (cull && neg === 7)
         certain = true; // back face, culled
       else {
-        planeT(rays, ri, tris, pj, tMin, tMax);
+        // Tier 2 wants the vertices within 1e59 of e and |d| under 1e59 (sums; NaN fails):
+        // products of up to four such stay finite. (The translation itself is exact in tier 2.)
+        if (M0 < 1e59 && adx + ady + adz < 1e59) planeT(rays, ri, tris, pj, tMin, tMax);
+        else T2[0] = NaN;
         tier2 = T2[0];
         if (tier2 === tier2) {
           certain = true;
