@@ -42,7 +42,7 @@ export interface CrackImage {
 }
 
 const unit = (v: number[]) => {
-  const l = Math.hypot(v[0], v[1], v[2]);
+  const l = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); // not Math.hypot: the same bits in every engine
   return v.map((x) => x / l);
 };
 const cross = (a: number[], b: number[]) => [

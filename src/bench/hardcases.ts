@@ -42,7 +42,8 @@ export interface TriangleFamily {
 export type Family = SphereFamily | TriangleFamily;
 
 const unit = (x: number, y: number, z: number): [number, number, number] => {
-  const l = Math.hypot(x, y, z);
+  // √ of the sum of squares, not Math.hypot: IEEE operations give every engine the same bits.
+  const l = Math.sqrt(x * x + y * y + z * z);
   return [x / l, y / l, z / l];
 };
 
@@ -52,7 +53,7 @@ function randomDir(rnd: () => number): [number, number, number] {
     const x = 2 * rnd() - 1,
       y = 2 * rnd() - 1,
       z = 2 * rnd() - 1;
-    const l = Math.hypot(x, y, z);
+    const l = Math.sqrt(x * x + y * y + z * z);
     if (l > 0.1 && l <= 1) return [x / l, y / l, z / l];
   }
 }
@@ -328,12 +329,26 @@ export function icosphere(): { verts: number[][]; faces: number[][] } {
   return { verts, faces };
 }
 
-/** A fan of 9 triangles around a raised vertex (vertex 0), counter-clockwise seen from +z. */
+/**
+ * A fan of 9 triangles around a raised vertex (vertex 0), counter-clockwise
+ * seen from +z: rim vertex i at (cos 2πi/9, sin 2πi/9, 0.3 sin 3i), written out
+ * as node 20 computes them, so that every engine builds the same mesh
+ * (Chromium's Math.sin differs from node's in the last bit for some of these).
+ */
 export function fan(): { verts: number[][]; faces: number[][] } {
-  const verts: number[][] = [[0.1, -0.05, 0.7]];
+  const verts: number[][] = [
+    [0.1, -0.05, 0.7],
+    [1, 0, 0],
+    [0.766044443118978, 0.6427876096865393, 0.042336002417960164],
+    [0.17364817766693041, 0.984807753012208, -0.08382464945967776],
+    [-0.4999999999999998, 0.8660254037844387, 0.12363554557252697],
+    [-0.9396926207859083, 0.3420201433256689, -0.16097187540013047],
+    [-0.9396926207859084, -0.34202014332566866, 0.19508635204713504],
+    [-0.5000000000000004, -0.8660254037844385, -0.22529617403150284],
+    [0.17364817766692997, -0.9848077530122081, 0.25099669156081683],
+    [0.7660444431189778, -0.6427876096865396, -0.27167350860198713],
+  ];
   const k = 9;
-  for (let i = 0; i < k; i++)
-    verts.push([Math.cos((2 * Math.PI * i) / k), Math.sin((2 * Math.PI * i) / k), 0.3 * Math.sin(3 * i)]);
   const faces = Array.from({ length: k }, (_, i) => [0, 1 + i, 1 + ((i + 1) % k)]);
   return { verts, faces };
 }

@@ -310,7 +310,14 @@ describe('the page', () => {
       expect(red, `${method} ${precision}`).toBe(n);
       return n;
     };
-    expect(await cast('moller-trumbore', 'float32')).toBeGreaterThan(10);
+    // the page's worker and node build the same mesh and rays, bit for bit: the same count
+    const { castCracks } = await import('../../src/bench/cracks');
+    const want = (method: 'moller-trumbore' | 'cramer', precision: 'float32' | 'float64') =>
+      castCracks({ mesh: 'fan', aim: 'vertex', method, precision, ulpsPerPixel: 0.25, size: 128 }).cracks;
+    const mt32 = await cast('moller-trumbore', 'float32');
+    expect(mt32).toBeGreaterThan(10);
+    expect(mt32).toBe(want('moller-trumbore', 'float32'));
+    expect(await cast('cramer', 'float64')).toBe(want('cramer', 'float64'));
     await page.locator('[data-panel="cracks"]').screenshot({ path: 'test-results/cracks-mt-float32.png' });
     expect(await cast('watertight', 'float32')).toBe(0);
     expect(await cast('robust', 'float64')).toBe(0);
