@@ -18,7 +18,7 @@ const TRIANGLE = TRIANGLE_CONTENDERS;
 const post = (m: unknown) => (self as unknown as { postMessage(m: unknown): void }).postMessage(m);
 
 function run(n: number, rounds: number, cases: number): void {
-  const total = 5;
+  const total = 6;
   let done = 0;
   const step = (l: string) => post({ type: 'progress', done: done++, total, label: l });
   step('making the ordinary scene');
@@ -59,10 +59,34 @@ function run(n: number, rounds: number, cases: number): void {
     rounds,
     5,
   );
+  step('robust against stable and watertight');
+  // The precision issue's throughput target is a fraction of robust's base method: timed directly.
+  const [rs] = timePairs(
+    { name: 'stable', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'stable' }) },
+    [{ name: 'robust', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'robust' }) }],
+    n,
+    rounds,
+    5,
+  );
+  const [rt] = timePairs(
+    {
+      name: 'watertight',
+      run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'watertight' }),
+    },
+    [
+      {
+        name: 'robust',
+        run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'robust' }),
+      },
+    ],
+    n,
+    rounds,
+    5,
+  );
   step('the hard cases against exact');
   const entries = buildEntries(st, tt, cases);
   step('drawing');
-  const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family.`;
+  const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family. robust runs at ${rs.ratio.toFixed(2)}× stable’s throughput and ${rt.ratio.toFixed(2)}× watertight’s.`;
   post({ type: 'done', entries, svg: svg(entries, 'speed against wrong verdicts, measured in this browser'), header });
 }
 

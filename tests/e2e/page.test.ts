@@ -279,6 +279,10 @@ describe('the page', () => {
     expect(await page.textContent('[data-entry="triangle robust float64"] td:nth-child(4)')).toMatch(/^0 \//);
     const bary = Number(await page.textContent('[data-entry="triangle robust float64"] td:nth-child(6)'));
     expect(bary).toBeLessThanOrEqual(4);
+    // robust timed against the methods it refines, as the CLI does
+    expect(await page.textContent('[data-panel="speed"] [role="status"]')).toMatch(
+      /robust runs at \d\.\d\d× stable’s throughput and \d\.\d\d× watertight’s/,
+    );
     await page.locator('[data-panel="speed"]').screenshot({ path: 'test-results/speed-vs-error.png' });
     expect(log.errors).toEqual([]);
     await page.close();
