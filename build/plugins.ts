@@ -105,7 +105,8 @@ export function contentSecurityPolicy(options: { hashes?: boolean; pages?: strin
 export function katexAtBuildTime(): Plugin {
   let renderTree: ((src: string, display: boolean) => unknown) | null = null;
   const literal = /(^|[^\w.$])tex\(\s*('(?:[^'\\\n]|\\.)*')\s*(?:,\s*(true|false)\s*)?,?\s*\)/g;
-  const anyCall = /(^|[^\w.$])tex\(/g;
+  const oneCall = /(^|[^\w.$])tex\(/;
+  const anyCall = new RegExp(oneCall.source, 'g');
   return {
     name: 'raylab-katex-at-build-time',
     enforce: 'pre',
@@ -134,8 +135,7 @@ export function katexAtBuildTime(): Plugin {
     },
     transform(code, id) {
       if (!/[\\/]src[\\/].*\.ts$/.test(id) || /[\\/]src[\\/]panels[\\/]tex\.ts$/.test(id)) return null;
-      if (!anyCall.test(code)) return null;
-      anyCall.lastIndex = 0;
+      if (!oneCall.test(code)) return null;
       const out = code.replace(literal, (_m, pre: string, lit: string, disp: string | undefined) => {
         const src = new Function(`return ${lit}`)() as string;
         const display = disp === 'true';

@@ -6,9 +6,17 @@
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
-import { intersectSpheres, intersectTriangles, type Precision } from '../math';
+import type { Precision } from '../math';
 import { makePeerData, peerSpheres, peerTriangles, THREE_REVISION } from '../scene/threePeer';
-import { buildEntries, label, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS, type Contender } from './entries';
+import {
+  buildEntries,
+  kernel,
+  ROBUST,
+  ROBUST_BASE,
+  SPHERE_CONTENDERS,
+  TRIANGLE_CONTENDERS,
+  type Contender,
+} from './entries';
 import { timePairs, type PairTiming } from './harness';
 import { markdown, svg } from './report';
 import { makeScene } from './scene';
@@ -29,74 +37,28 @@ const triangleMethods = TRIANGLE_CONTENDERS;
 // behaviour (measured: the same textbook kernel at 37 or 65 M tests/s, three.js's
 // sphere test at 34 or 49, depending on the company), so no pair inherits
 // another's state.
-function pairInChild(kind: 'sphere' | 'triangle', m: M): PairTiming {
-  const r = spawnSync(process.execPath, [process.argv[1], '--pair', kind, m.method, m.precision], {
-    encoding: 'utf8',
-    env: { ...process.env },
-  });
-  if (r.status !== 0) throw new Error(`pair ${kind} ${label(m)} failed: ${r.stderr}`);
+/** Runs this script again with `args` in a fresh node process and returns the pair timing it prints. */
+function inChild(args: string[]): PairTiming {
+  const r = spawnSync(process.execPath, [process.argv[1], ...args], { encoding: 'utf8', env: { ...process.env } });
+  if (r.status !== 0) throw new Error(`${args.join(' ')} failed: ${r.stderr}`);
   return JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming;
 }
 
-// robust against the method it refines (stable, watertight): the precision
-// issue's throughput target is a fraction of that base, timed here directly.
-const baseArg = process.argv.indexOf('--base');
-if (baseArg >= 0) {
-  const kind = process.argv[baseArg + 1];
-  const [t] =
-    kind === 'sphere'
-      ? timePairs(
-          { name: 'stable', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'stable' }) },
-          [{ name: 'robust', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'robust' }) }],
-          n,
-          rounds,
-        )
-      : timePairs(
-          {
-            name: 'watertight',
-            run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'watertight' }),
-          },
-          [
-            {
-              name: 'robust',
-              run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'robust' }),
-            },
-          ],
-          n,
-          rounds,
-        );
-  console.log(JSON.stringify(t));
-  process.exit(0);
-}
-
+// In a child: one kernel against three.js's Ray (--pair kind method precision),
+// or robust against the method it refines (--base kind); print the timing.
+const three = (kind: string) =>
+  kind === 'sphere'
+    ? { name: 'three.js Ray', run: () => peerSpheres(peer) }
+    : { name: 'three.js Ray', run: () => peerTriangles(peerT) };
 const pairArg = process.argv.indexOf('--pair');
-if (pairArg >= 0) {
-  const [kind, method, precision] = process.argv.slice(pairArg + 1);
-  const m = { method, precision: precision as Precision };
+const baseArg = process.argv.indexOf('--base');
+if (pairArg >= 0 || baseArg >= 0) {
+  const kind = process.argv[Math.max(pairArg, baseArg) + 1] as 'sphere' | 'triangle';
+  const [method, precision] = process.argv.slice(pairArg + 2);
   const [t] =
-    kind === 'sphere'
-      ? timePairs(
-          { name: 'three.js Ray', run: () => peerSpheres(peer) },
-          [
-            {
-              name: label(m),
-              run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, m as { method: 'stable' }),
-            },
-          ],
-          n,
-          rounds,
-        )
-      : timePairs(
-          { name: 'three.js Ray', run: () => peerTriangles(peerT) },
-          [
-            {
-              name: label(m),
-              run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, m as { method: 'watertight' }),
-            },
-          ],
-          n,
-          rounds,
-        );
+    pairArg >= 0
+      ? timePairs(three(kind), [kernel(kind, { method, precision: precision as Precision }, scene, out)], n, rounds)
+      : timePairs(kernel(kind, ROBUST_BASE[kind], scene, out), [kernel(kind, ROBUST, scene, out)], n, rounds);
   console.log(JSON.stringify(t));
   process.exit(0);
 }
@@ -104,18 +66,16 @@ if (pairArg >= 0) {
 // Three fresh processes per pair; the one with the median ratio is reported.
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
 function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
-  const runs = Array.from({ length: REPEATS }, () => pairInChild(kind, m)).sort((a, b) => a.ratio - b.ratio);
+  const runs = Array.from({ length: REPEATS }, () => inChild(['--pair', kind, m.method, m.precision])).sort(
+    (a, b) => a.ratio - b.ratio,
+  );
   return runs[runs.length >> 1];
 }
 const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
 const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
 
 function baseRatio(kind: 'sphere' | 'triangle'): number {
-  const runs = Array.from({ length: REPEATS }, () => {
-    const r = spawnSync(process.execPath, [process.argv[1], '--base', kind], { encoding: 'utf8' });
-    if (r.status !== 0) throw new Error(`robust vs base (${kind}) failed: ${r.stderr}`);
-    return (JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming).ratio;
-  }).sort((a, b) => a - b);
+  const runs = Array.from({ length: REPEATS }, () => inChild(['--base', kind]).ratio).sort((a, b) => a - b);
   return runs[runs.length >> 1];
 }
 const robustVsBase = { sphere: baseRatio('sphere'), triangle: baseRatio('triangle') };

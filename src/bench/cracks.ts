@@ -8,7 +8,8 @@
 // exact alone would take seconds per image. Pure: runs in the page's worker.
 
 import { intersectTriangles, type Precision, type TriangleMethod } from '../math';
-import { fan, icosphere } from './hardcases';
+import { CRACK, FALSE_HIT, type CrackImage } from './crackImage';
+import { fan, icosphere, unit } from './hardcases';
 
 export type CrackMesh = 'fan' | 'icosphere';
 export type CrackAim = 'vertex' | 'edge';
@@ -24,27 +25,6 @@ export interface CrackOptions {
   size?: number;
 }
 
-/** Pixel codes: 0 background, 1 + face index for a hit (by the method), CRACK, FALSE_HIT. */
-export const CRACK = 255;
-export const FALSE_HIT = 254;
-
-export interface CrackImage {
-  size: number;
-  pixels: Uint8Array;
-  cracks: number;
-  falseHits: number;
-  /** pixels the reference hits */
-  referenceHits: number;
-  /** the window's half-width in scene units */
-  halfWidth: number;
-  /** the ray direction and the aim point, for the caption */
-  aimPoint: number[];
-}
-
-const unit = (v: number[]) => {
-  const l = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); // not Math.hypot: the same bits in every engine
-  return v.map((x) => x / l);
-};
 const cross = (a: number[], b: number[]) => [
   a[1] * b[2] - a[2] * b[1],
   a[2] * b[0] - a[0] * b[2],
@@ -67,7 +47,7 @@ function aimAt(mesh: CrackMesh, aim: CrackAim): { verts: number[][]; faces: numb
   const w = f[(f.indexOf(v) + 1) % 3];
   const p = aim === 'vertex' ? q : [0, 1, 2].map((j) => q[j] + 0.37 * (verts[w][j] - q[j]));
   // Looking down −z at the fan; at the icosphere, towards its centre, slightly off-axis.
-  const d = mesh === 'fan' ? unit([-0.15, 0.1, -1]) : unit([0.13 - p[0], -0.07 - p[1], 0.05 - p[2]]);
+  const d: number[] = mesh === 'fan' ? unit(-0.15, 0.1, -1) : unit(0.13 - p[0], -0.07 - p[1], 0.05 - p[2]);
   return { verts, faces, p, d };
 }
 
@@ -75,7 +55,7 @@ export function castCracks(o: CrackOptions): CrackImage {
   const size = Math.max(8, Math.min(256, Math.floor(o.size ?? 128)));
   const { verts, faces, p, d } = aimAt(o.mesh, o.aim);
   const up = Math.abs(d[2]) < 0.9 ? [0, 0, 1] : [0, 1, 0];
-  const U = unit(cross(d, up)),
+  const U = unit(...(cross(d, up) as [number, number, number])),
     V = cross(U, d);
   const e0 = [0, 1, 2].map((j) => p[j] - 3 * d[j]);
   const px = ulpAt(Math.max(...e0.map(Math.abs)), o.precision) * (o.ulpsPerPixel ?? 1);

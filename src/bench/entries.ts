@@ -1,11 +1,18 @@
 // What the CLI and the page's worker share: the contestants (every method ×
 // precision with a kernel) and turning timings into report entries with the
 // hard-case error figures, three.js included.
-import type { Precision } from '../math';
+import {
+  intersectSpheres,
+  intersectTriangles,
+  type Precision,
+  type SphereBatchOptions,
+  type TriangleBatchOptions,
+} from '../math';
 import { peerSphereTs, peerTriangleTs } from '../scene/threePeer';
 import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
-import { median, type PairTiming } from './harness';
-import type { Entry } from './report';
+import { median, type Contestant, type PairTiming } from './harness';
+import type { BenchScene } from './scene';
+import type { Entry } from './summary';
 
 export type Contender = { method: string; precision: Precision };
 
@@ -26,6 +33,23 @@ export const TRIANGLE_CONTENDERS: Contender[] = [
 ];
 
 export const label = (m: Contender) => `${m.method} ${m.precision}`;
+
+/** One batch kernel over the ordinary scene, as a contestant for the harness (out receives the t's). */
+export function kernel(kind: 'sphere' | 'triangle', m: Contender, scene: BenchScene, out: Float64Array): Contestant {
+  return kind === 'sphere'
+    ? { name: label(m), run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, m as SphereBatchOptions) }
+    : {
+        name: label(m),
+        run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, m as TriangleBatchOptions),
+      };
+}
+
+/** robust and the method it refines, whose throughput the precision issue's target is a fraction of. */
+export const ROBUST_BASE = {
+  sphere: { method: 'stable', precision: 'float64' },
+  triangle: { method: 'watertight', precision: 'float64' },
+} as const satisfies Record<string, Contender>;
+export const ROBUST: Contender = { method: 'robust', precision: 'float64' };
 
 /** Report entries: three.js first, then each contender, timings in contender order. */
 export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTiming[], cases: number): Entry[] {

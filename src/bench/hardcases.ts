@@ -41,7 +41,8 @@ export interface TriangleFamily {
 
 export type Family = SphereFamily | TriangleFamily;
 
-const unit = (x: number, y: number, z: number): [number, number, number] => {
+/** A unit vector along (x, y, z). */
+export const unit = (x: number, y: number, z: number): [number, number, number] => {
   // √ of the sum of squares, not Math.hypot: IEEE operations give every engine the same bits.
   const l = Math.sqrt(x * x + y * y + z * z);
   return [x / l, y / l, z / l];

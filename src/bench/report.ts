@@ -3,51 +3,7 @@
 // three.js's Ray measured on the same data. Renders the table (Markdown) and
 // the scatter (SVG, log axes, Pareto front marked). Pure: no DOM, no node.
 
-import type { FamilyStats } from './hardcases';
-
-export interface Entry {
-  /** e.g. "stable float64", "three.js Ray" */
-  name: string;
-  kind: 'sphere' | 'triangle';
-  mTestsPerS: number;
-  /** ratio to three.js's test in the same run */
-  ratio: number;
-  families: FamilyStats[];
-}
-
-/** The error summary a point is plotted with: misclassifications (and cracks) over all families, per case. */
-export function errorRate(e: Entry): number {
-  let bad = 0,
-    cases = 0;
-  for (const f of e.families) {
-    bad += f.misclassified + f.cracks;
-    cases += f.cases;
-  }
-  return cases ? bad / cases : NaN;
-}
-
-/** The worst t error in ulps over all families (NaN-free). */
-export function worstUlps(e: Entry): number {
-  let w = 0;
-  for (const f of e.families) if (Number.isFinite(f.ulpMax)) w = Math.max(w, f.ulpMax);
-  return w;
-}
-
-/** The worst β or γ error over all triangle families, in units of the precision's u (NaN: not measured). */
-export function worstBary(e: Entry): number {
-  let w = NaN;
-  for (const f of e.families) if (Number.isFinite(f.baryMax) && !(f.baryMax <= w)) w = f.baryMax;
-  return w;
-}
-
-const fmt = (x: number) =>
-  !Number.isFinite(x)
-    ? '—'
-    : x >= 1e6
-      ? x.toExponential(1)
-      : x >= 100
-        ? x.toFixed(0)
-        : String(Number(x.toPrecision(3)));
+import { errorRate, figure as fmt, type Entry } from './summary';
 
 export function markdown(entries: Entry[], header: string): string {
   const lines = [header, ''];

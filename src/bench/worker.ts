@@ -4,10 +4,9 @@
 // in; { type: 'progress', done, total, label } and { type: 'done', entries,
 // svg, header } out; and { type: 'cracks', options } in, { type: 'cracks',
 // image } out (the page's crack view, src/bench/cracks.ts).
-import { intersectSpheres, intersectTriangles, type Precision } from '../math';
 import { makePeerData, peerSpheres, peerTriangles } from '../scene/threePeer';
 import { castCracks, type CrackOptions } from './cracks';
-import { buildEntries, label, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS } from './entries';
+import { buildEntries, kernel, ROBUST, ROBUST_BASE, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS } from './entries';
 import { timePairs } from './harness';
 import { svg } from './report';
 import { makeScene } from './scene';
@@ -29,13 +28,7 @@ function run(n: number, rounds: number, cases: number): void {
   step('timing the sphere kernels');
   const st = timePairs(
     { name: 'three.js Ray', run: () => peerSpheres(peer) },
-    [
-      ...SPHERE.map((m) => ({
-        name: label(m),
-        run: () =>
-          intersectSpheres(scene.sphereRays, scene.spheres, out, m as { method: 'stable'; precision: Precision }),
-      })),
-    ],
+    SPHERE.map((m) => kernel('sphere', m, scene, out)),
     n,
     rounds,
     5,
@@ -43,45 +36,14 @@ function run(n: number, rounds: number, cases: number): void {
   step('timing the triangle kernels');
   const tt = timePairs(
     { name: 'three.js Ray', run: () => peerTriangles(peerT) },
-    [
-      ...TRIANGLE.map((m) => ({
-        name: label(m),
-        run: () =>
-          intersectTriangles(
-            scene.triangleRays,
-            scene.triangles,
-            out,
-            m as { method: 'watertight'; precision: Precision },
-          ),
-      })),
-    ],
+    TRIANGLE.map((m) => kernel('triangle', m, scene, out)),
     n,
     rounds,
     5,
   );
   step('robust against stable and watertight');
-  // The precision issue's throughput target is a fraction of robust's base method: timed directly.
-  const [rs] = timePairs(
-    { name: 'stable', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'stable' }) },
-    [{ name: 'robust', run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, { method: 'robust' }) }],
-    n,
-    rounds,
-    5,
-  );
-  const [rt] = timePairs(
-    {
-      name: 'watertight',
-      run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'watertight' }),
-    },
-    [
-      {
-        name: 'robust',
-        run: () => intersectTriangles(scene.triangleRays, scene.triangles, out, { method: 'robust' }),
-      },
-    ],
-    n,
-    rounds,
-    5,
+  const [rs, rt] = (['sphere', 'triangle'] as const).map(
+    (k) => timePairs(kernel(k, ROBUST_BASE[k], scene, out), [kernel(k, ROBUST, scene, out)], n, rounds, 5)[0],
   );
   step('the hard cases against exact');
   const entries = buildEntries(st, tt, cases);

@@ -28,6 +28,7 @@
 // every input and t is within 4 ulps of the correctly rounded root.
 
 import { sphereExactOne } from './exact';
+import { validBits } from './sphere';
 import type { SphereSteps } from './types';
 
 const u = 2 ** -53;
@@ -237,9 +238,8 @@ export function sphereRobust(
       out[k] = Infinity;
       continue;
     }
-    // Every input finite (x·0 is 0 only for finite x) and r > 0.
-    const finite = ox * 0 + oy * 0 + (oz * 0 + cx * 0) + (cy * 0 + cz * 0 + (A * 0 + r * 0)) === 0;
-    const inRange = scaled && finite && r > 0;
+    // Every input finite and r > 0 (the kernels' shared validity test; A > 0 is in `scaled`).
+    const inRange = scaled && validBits(ox, oy, oz, cx, cy, cz, r, A) === 1;
     let t = Infinity;
     let toExact = !inRange;
     let t0 = NaN,

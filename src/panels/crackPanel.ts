@@ -3,7 +3,7 @@
 // onto a shared vertex or edge until a pixel is a fraction of an ulp. Red
 // pixels: the method misses every triangle where exact arithmetic hits one.
 
-import type { CrackImage } from '../bench/cracks';
+import { CRACK, FALSE_HIT, type CrackImage } from '../bench/crackImage';
 import { h, setText } from './dom';
 
 /** Face colours (Okabe–Ito, red left out: red is a crack). */
@@ -165,7 +165,8 @@ export class CrackPanel {
       const data = ctx.createImageData(size, size);
       for (let i = 0; i < pixels.length; i++) {
         const p = pixels[i];
-        const rgb = p === 255 ? CRACK_RGB : p === 254 ? FALSE_RGB : p === 0 ? BACK_RGB : FACES[(p - 1) % FACES.length];
+        const rgb =
+          p === CRACK ? CRACK_RGB : p === FALSE_HIT ? FALSE_RGB : p === 0 ? BACK_RGB : FACES[(p - 1) % FACES.length];
         data.data[4 * i] = rgb[0];
         data.data[4 * i + 1] = rgb[1];
         data.data[4 * i + 2] = rgb[2];

@@ -3,7 +3,7 @@
 // stays responsive, then the scatter and the table. The SVG comes from
 // src/bench/report.ts and is shown as an image (a data: URL), never as markup.
 
-import type { Entry } from '../bench/report';
+import { figure, worstBary, worstUlps, wrongOf, type Entry } from '../bench/summary';
 import { h, setText } from './dom';
 
 export class SpeedPanel {
@@ -99,16 +99,7 @@ export class SpeedPanel {
     );
     const body = h('tbody');
     for (const e of entries) {
-      let bad = 0,
-        cases = 0,
-        worst = 0,
-        bary = -1;
-      for (const f of e.families) {
-        bad += f.misclassified + f.cracks;
-        cases += f.cases;
-        if (Number.isFinite(f.ulpMax)) worst = Math.max(worst, f.ulpMax);
-        if (Number.isFinite(f.baryMax)) bary = Math.max(bary, f.baryMax);
-      }
+      const { wrong, cases } = wrongOf(e);
       body.append(
         h(
           'tr',
@@ -116,9 +107,9 @@ export class SpeedPanel {
           h('td', {}, `${e.kind === 'sphere' ? '○' : '△'} ${e.name}`),
           h('td', {}, e.mTestsPerS.toFixed(1)),
           h('td', {}, e.ratio.toFixed(2)),
-          h('td', {}, `${bad} / ${cases}`),
-          h('td', {}, worst >= 1e6 ? worst.toExponential(1) : String(worst)),
-          h('td', {}, bary < 0 ? '—' : bary >= 1e6 ? bary.toExponential(1) : String(Number(bary.toPrecision(3)))),
+          h('td', {}, `${wrong} / ${cases}`),
+          h('td', {}, figure(worstUlps(e))),
+          h('td', {}, figure(worstBary(e))),
         ),
       );
     }

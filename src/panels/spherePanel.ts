@@ -8,7 +8,7 @@ import { ulpDistance, ulpDistance32 } from '../math';
 import type { AppState } from '../state/state';
 import { visibleRows } from '../state/steps';
 import { h, setAttr, setText, toggleClass } from './dom';
-import { TIER_TEXT } from './format';
+import { SPHERE_TIER_NOTE, verdictNote } from './format';
 import { NumberSlot, VectorSlot } from './number';
 import { QuadraticPlot } from './plot';
 import { tex } from './tex';
@@ -149,11 +149,8 @@ export class SpherePanel {
     s.t.set(t.t, dg);
     const ulps = t.hit && exact.hit ? (t.precision === 'float32' ? ulpDistance32 : ulpDistance)(t.t, exact.t) : NaN;
     s.tErrorUlps.set(ulps, 3);
-    setText(
-      this.errNote,
-      t.hit !== exact.hit ? ` — the verdict differs from exact (${exact.hit ? 'exact hits' : 'exact misses'})` : '',
-    );
-    setText(this.tierNote, t.decidedBy ? ` · robust: ${TIER_TEXT[t.decidedBy]}` : '');
+    setText(this.errNote, verdictNote(t.hit, exact.hit));
+    setText(this.tierNote, t.decidedBy ? SPHERE_TIER_NOTE[t.decidedBy] : '');
     setAttr(this.tierNote, 'data-decided-by', t.decidedBy ?? '');
     this.v.point.set(t.point, dg);
     this.v.normal.set(t.normal, dg);

@@ -8,7 +8,7 @@ import { ulpDistance, ulpDistance32 } from '../math';
 import type { AppState } from '../state/state';
 import { visibleRows } from '../state/steps';
 import { h, setAttr, setText, toggleClass } from './dom';
-import { TIER_TEXT } from './format';
+import { triangleMethodNote, verdictNote } from './format';
 import { NumberSlot } from './number';
 import { tex } from './tex';
 
@@ -168,18 +168,8 @@ export class TrianglePanel {
       t.hit && exact.hit ? (t.precision === 'float32' ? ulpDistance32 : ulpDistance)(t.t, exact.t) : NaN,
       3,
     );
-    setText(
-      this.errNote,
-      t.hit !== exact.hit ? ` — the verdict differs from exact (${exact.hit ? 'exact hits' : 'exact misses'})` : '',
-    );
-    setText(
-      this.methodNote,
-      t.method === 'cramer'
-        ? 'Method: Cramer’s rule, as above.'
-        : t.method === 'robust'
-          ? `Method: robust — watertight’s edge signs certified in double, t by a certified compensated step, else exact; here: ${t.decidedBy ? TIER_TEXT[t.decidedBy] : '—'}. The matrix shows Shirley’s entries; β, γ, α are exact’s, correctly rounded.`
-          : `Method: ${t.method}. The matrix shows Shirley’s entries; β, γ, α and t are the ${t.method} method’s.`,
-    );
+    setText(this.errNote, verdictNote(t.hit, exact.hit));
+    setText(this.methodNote, triangleMethodNote(t.method, t.decidedBy));
     setAttr(this.methodNote, 'data-decided-by', t.decidedBy ?? '');
     const c = triangleCase(t);
     setText(this.caseEl, c.text);

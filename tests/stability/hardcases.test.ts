@@ -3,7 +3,15 @@
 // stated bounds are held; the textbook's known failures are asserted to still
 // occur, so the lesson stays true; the figures are printed as a table.
 import { afterAll, describe, expect, test } from 'vitest';
-import { traceTriangle, ulpDistance } from '../../src/math';
+import {
+  intersectSpheres,
+  intersectTriangles,
+  sphereExact,
+  traceTriangle,
+  triangleExact,
+  ulpDistance,
+} from '../../src/math';
+import { makeScene } from '../../src/bench/scene';
 import { measure, sphereFamilies, triangleFamilies, type FamilyStats } from '../../src/bench/hardcases';
 
 const N = 400;
@@ -139,10 +147,7 @@ describe('triangles: robust', () => {
 });
 
 describe('robust at the edge of its certificates', () => {
-  test('the ordinary scene (20,000 rays each): verdicts exact’s, t within 4 ulps, spheres and triangles', async () => {
-    const { makeScene } = await import('../../src/bench/scene');
-    const { intersectSpheres, intersectTriangles, sphereExact, triangleExact, ulpDistance } =
-      await import('../../src/math');
+  test('the ordinary scene (20,000 rays each): verdicts exact’s, t within 4 ulps, spheres and triangles', () => {
     const sc = makeScene(20000);
     const a = new Float64Array(sc.n),
       b = new Float64Array(sc.n);
