@@ -84,11 +84,12 @@ const robustVsBase = { sphere: baseRatio('sphere'), triangle: baseRatio('triangl
 const entries = buildEntries(sphereTimes, triangleTimes, 400);
 
 const cpu = cpus()[0]?.model ?? 'unknown CPU';
+const ofRuns = REPEATS === 1 ? 'one run' : `the median of ${REPEATS}`;
 const header = [
-  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (the median of three), the ratio from that pair;`,
+  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (${ofRuns}), the ratio from that pair;`,
   `errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
   `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
-  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, the median of three): sphere robust/stable ${robustVsBase.sphere.toFixed(2)}, triangle robust/watertight ${robustVsBase.triangle.toFixed(2)} (the precision issue's target: 0.60 each).`,
+  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}): sphere robust/stable ${robustVsBase.sphere.toFixed(2)}, triangle robust/watertight ${robustVsBase.triangle.toFixed(2)} (the precision issue's target: 0.60 each).`,
 ].join('\n');
 const md = markdown(entries, header);
 console.log(md);
