@@ -2,7 +2,19 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 
 export default tseslint.config(
-  { ignores: ['dist/', 'dist-lib/', 'dist-single/', 'node_modules/', 'test-results/', 'bench-results/', 'coverage/'] },
+  {
+    ignores: [
+      'dist/',
+      'dist-lib/',
+      'dist-single/',
+      'node_modules/',
+      'test-results/',
+      'bench-results/',
+      'coverage/',
+      'reports/',
+      '.stryker-tmp/',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

@@ -15,7 +15,10 @@ import {
   type Precision,
   type TriangleMethod,
 } from '../math';
-import { prng } from './scene';
+import { makeScene, prng } from './scene';
+import { ORDINARY } from './summary';
+
+export { ORDINARY };
 
 export interface SphereFamily {
   kind: 'sphere';
@@ -88,9 +91,52 @@ function sphereFamily(
   return { kind: 'sphere', id, label, rays, spheres, tMin, exact };
 }
 
-/** The sphere families of the precision issue. `n` cases each. */
-export function sphereFamilies(n = 400): SphereFamily[] {
+// The benchmark's ordinary scene (src/bench/scene.ts: the seeded cases `npm
+// run bench` times, all 65,536 of them by default) as one family of each
+// kind, against exact: the stated bounds (src/math/bounds.ts) cover it too.
+const ORDINARY_LABEL = 'the ordinary scene (the benchmark’s rays)';
+
+/** The first `n` sphere cases of the benchmark's scene, with exact's t. */
+export function ordinarySphereFamily(n = ORDINARY_CASES): SphereFamily {
+  const sc = makeScene(n);
+  const exact = new Float64Array(n);
+  sphereExact(sc.sphereRays, sc.spheres, exact, n, 0, Number.MAX_VALUE);
+  return {
+    kind: 'sphere',
+    id: ORDINARY,
+    label: ORDINARY_LABEL,
+    rays: sc.sphereRays,
+    spheres: sc.spheres,
+    tMin: 0,
+    exact,
+  };
+}
+
+/** The first `n` triangle cases of the benchmark's scene, with exact's t. */
+export function ordinaryTriangleFamily(n = ORDINARY_CASES): TriangleFamily {
+  const sc = makeScene(n);
+  const exact = new Float64Array(n);
+  triangleExact(sc.triangleRays, sc.triangles, exact, n, 0, Number.MAX_VALUE, false);
+  return {
+    kind: 'triangle',
+    id: ORDINARY,
+    label: ORDINARY_LABEL,
+    rays: sc.triangleRays,
+    triangles: sc.triangles,
+    exact,
+  };
+}
+
+/** How many of the benchmark scene's cases the ordinary family holds: the bench's default size. */
+export const ORDINARY_CASES = 65536;
+
+/**
+ * The sphere families: the ordinary scene (`ordinary` cases of it, by
+ * default the bench's 65,536), then the precision issue's hard cases, `n` each.
+ */
+export function sphereFamilies(n = 400, ordinary = ORDINARY_CASES): SphereFamily[] {
   return [
+    ordinarySphereFamily(ordinary),
     // distance/radius from 1e1 to 1e12, aimed inside the silhouette
     sphereFamily('tiny-far', 'tiny spheres far away (distance/R 1e1–1e12)', n, 101, (rnd) => {
       const dist = 10 ** (1 + 11 * rnd());
@@ -354,11 +400,12 @@ export function fan(): { verts: number[][]; faces: number[][] } {
   return { verts, faces };
 }
 
-/** The triangle families of the precision issue. */
-export function triangleFamilies(n = 400): TriangleFamily[] {
+/** The triangle families: the ordinary scene (as for spheres), then the precision issue's hard cases. */
+export function triangleFamilies(n = 400, ordinary = ORDINARY_CASES): TriangleFamily[] {
   const { verts: fanVerts, faces: fanFaces } = fan();
   const ico = icosphere();
   return [
+    ordinaryTriangleFamily(ordinary),
     // within 1e-12 (relative) of an edge or a vertex, either side
     triangleFamily('near-edge', 'rays within 1e-12 of an edge or a vertex', n, 201, (rnd, i) => {
       const a = randPt(rnd),

@@ -3,6 +3,7 @@
 // three.js's Ray measured on the same data. Renders the table (Markdown) and
 // the scatter (SVG, log axes, Pareto front marked). Pure: no DOM, no node.
 
+import { basisOf, boundOf, INF } from '../math/bounds';
 import { errorRate, figure as fmt, type Entry } from './summary';
 
 export function markdown(entries: Entry[], header: string): string {
@@ -29,7 +30,62 @@ export function markdown(entries: Entry[], header: string): string {
     }
     lines.push('');
   }
+  lines.push(...boundsTable(entries));
   return lines.join('\n');
+}
+
+const bnd = (x: number | undefined) => (x === undefined ? 'n/a' : x === INF ? '∞' : fmt(x));
+
+/** "measured / stated", flagged when the measured figure exceeds the stated bound (NaN: nothing to measure). */
+function side(measured: number, stated: number | undefined): string {
+  const over = stated !== undefined && measured > stated;
+  return `${fmt(measured)} / ${bnd(stated)}${over ? ' **exceeds**' : ''}`;
+}
+
+/**
+ * The stated bounds (src/math/bounds.ts) beside the measured worst, per
+ * method and family: one row each, for every entry that has bounds (three.js
+ * states none).
+ */
+export function boundsTable(entries: Entry[]): string[] {
+  const lines = [
+    '### Stated bounds against the measured worst',
+    '',
+    'Each figure as measured / stated (src/math/bounds.ts; tests/stability/bounds.test.ts fails when one exceeds the other). ' +
+      '`derived`: proved for every input; `measured`: the worst on these seeded cases with a 2–4× margin. ' +
+      'Wrong verdicts and cracks are counts (stated 0 or ∞, not bounded); t in ulps of the precision; β, γ in units of its u (2⁻⁵³ or 2⁻²⁴).',
+    '',
+  ];
+  for (const kind of ['sphere', 'triangle'] as const) {
+    const tri = kind === 'triangle';
+    const rows: string[] = [];
+    for (const e of entries.filter((x) => x.kind === kind))
+      for (const f of e.families) {
+        const b = boundOf(kind, f.method, f.precision, f.family);
+        if (b === undefined) continue;
+        const basis = basisOf(kind, f.method, f.precision, 'wrong');
+        const crackBasis = basisOf(kind, f.method, f.precision, 'cracks');
+        const cells = [
+          f.family,
+          e.name,
+          crackBasis !== basis && b.cracks !== undefined ? `${basis} (cracks ${crackBasis})` : `${basis}`,
+          side(f.misclassified, b.wrong),
+          side(f.ulpMax, b.t),
+        ];
+        if (tri) cells.push(side(f.baryMax, b.bary), b.cracks === undefined ? '' : side(f.cracks, b.cracks));
+        rows.push(`| ${cells.join(' | ')} |`);
+      }
+    if (!rows.length) continue;
+    lines.push(
+      `#### ${tri ? 'Triangles' : 'Spheres'}`,
+      '',
+      `| family | method | basis | wrong verdicts | t ulps max |${tri ? ' β,γ max (u) | cracks |' : ''}`,
+      `|---|---|---|---:|---:|${tri ? '---:|---:|' : ''}`,
+      ...rows,
+      '',
+    );
+  }
+  return lines;
 }
 
 /** Entries on the Pareto front: no other entry is both at least as fast and at most as wrong, and better in one. */

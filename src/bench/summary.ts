@@ -14,17 +14,25 @@ export interface Entry {
   families: FamilyStats[];
 }
 
-/** The error summary a point is plotted with: misclassifications (and cracks) over all families, per case. */
+/** The id of the family that is the benchmark's ordinary scene (src/bench/hardcases.ts), not a hard case. */
+export const ORDINARY = 'ordinary';
+
+/** The error summary a point is plotted with: misclassifications (and cracks) over the hard-case families, per case. */
 export function errorRate(e: Entry): number {
   const { wrong, cases } = wrongOf(e);
   return cases ? wrong / cases : NaN;
 }
 
-/** Wrong verdicts plus cracks, and cases, over all families. */
+/**
+ * Wrong verdicts plus cracks, and cases, over the hard-case families (the
+ * ordinary scene's 65,536 cases would drown the hard cases' rate; the report
+ * lists its figures apart).
+ */
 export function wrongOf(e: Entry): { wrong: number; cases: number } {
   let wrong = 0,
     cases = 0;
   for (const f of e.families) {
+    if (f.family === ORDINARY) continue;
     wrong += f.misclassified + f.cracks;
     cases += f.cases;
   }

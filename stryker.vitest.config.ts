@@ -1,0 +1,14 @@
+import { defineConfig } from 'vitest/config';
+
+// The tests Stryker runs against each mutant of src/math (stryker.config.mjs):
+// the node tests that reach the math. Browser, build, library and state
+// tests do not exercise src/math directly and would only slow every run.
+export default defineConfig({
+  test: {
+    include: ['tests/math/**/*.test.ts', 'tests/stability/**/*.test.ts'],
+    environment: 'node',
+    // Instrumented code runs several times slower than plain.
+    testTimeout: 120_000,
+    hookTimeout: 120_000,
+  },
+});

@@ -1,0 +1,86 @@
+// Every stated bound (src/math/bounds.ts) held on the very cases the
+// benchmark's report measures: the ordinary scene (65,536 cases) and each
+// hard-case family (400 cases each), every method × precision with a kernel.
+// A measured figure above its bound fails; so does a kernel, a family or a
+// figure without a stated bound.
+import { describe, expect, test } from 'vitest';
+import { SPHERE_CORES, TRIANGLE_CORES } from '../../src/math';
+import { BOUNDS, boundOf, INF, SPHERE_FAMILY_IDS, TRIANGLE_FAMILY_IDS } from '../../src/math/bounds';
+import { SPHERE_CORES_32, TRIANGLE_CORES_32 } from '../../src/math/trace';
+import { measure, sphereFamilies, triangleFamilies, type Family } from '../../src/bench/hardcases';
+import { boundsTable } from '../../src/bench/report';
+
+// The report's cases: buildEntries(…, 400) in src/bench/entries.ts, and the
+// bench scene's 65,536. Mutation testing's fast profile (npm run mutate) takes
+// fewer; every family is generated in sequence from its seed, so fewer cases
+// are the first of these, and a bound that holds on all holds on them.
+const CASES = Number(process.env.RAYLAB_CASES ?? 400);
+const ORDINARY_CASES = Number(process.env.RAYLAB_ORDINARY_CASES ?? 65536);
+const families: Family[] = [...sphereFamilies(CASES, ORDINARY_CASES), ...triangleFamilies(CASES, ORDINARY_CASES)];
+const kinds = { sphere: SPHERE_FAMILY_IDS, triangle: TRIANGLE_FAMILY_IDS } as const;
+
+describe('the table covers what the report measures', () => {
+  test('every family, of both kinds, has the ids the bounds name, in the same order', () => {
+    for (const kind of ['sphere', 'triangle'] as const)
+      expect(families.filter((f) => f.kind === kind).map((f) => f.id)).toEqual([...kinds[kind]]);
+  });
+
+  test('every kernel (method × precision, exact aside) has one entry, with a bound on every family', () => {
+    const kernels = [
+      ...Object.keys(SPHERE_CORES).map((m) => `sphere ${m} float64`),
+      ...Object.keys(SPHERE_CORES_32).map((m) => `sphere ${m} float32`),
+      ...Object.keys(TRIANGLE_CORES).map((m) => `triangle ${m} float64`),
+      ...Object.keys(TRIANGLE_CORES_32).map((m) => `triangle ${m} float32`),
+    ].filter((k) => !k.includes(' exact '));
+    const entries = BOUNDS.map((b) => `${b.kind} ${b.method} ${b.precision}`);
+    expect([...entries].sort()).toEqual([...kernels].sort());
+    for (const b of BOUNDS) {
+      expect(Object.keys(b.families).sort(), `${b.method} ${b.precision}`).toEqual([...kinds[b.kind]].sort());
+      for (const [id, s] of Object.entries(b.families)) {
+        const at = `${b.method} ${b.precision} ${id}`;
+        // verdicts and cracks: none allowed, or not bounded
+        expect([0, INF], at).toContain(s.wrong);
+        if (s.cracks !== undefined) expect([0, INF], at).toContain(s.cracks);
+        // closed meshes state cracks; triangles state β/γ; every family with a hit states t
+        expect(s.cracks !== undefined, at).toBe(id.startsWith('fan') || id.startsWith('ico'));
+        expect(s.bary !== undefined, at).toBe(b.kind === 'triangle');
+        expect(s.t !== undefined, at).toBe(id !== 'behind');
+      }
+    }
+  });
+});
+
+for (const b of BOUNDS)
+  describe(`${b.kind} ${b.method} ${b.precision} (${b.basis})`, () => {
+    test.each(families.filter((f) => f.kind === b.kind).map((f) => [f.id, f] as const))(
+      '%s: measured within the stated bound',
+      (id, f) => {
+        const s = measure(f, b.method, b.precision);
+        const bound = boundOf(b.kind, b.method, b.precision, id)!;
+        expect(s.misclassified, 'wrong verdicts').toBeLessThanOrEqual(bound.wrong);
+        if (bound.cracks !== undefined) expect(s.cracks, 'cracks').toBeLessThanOrEqual(bound.cracks);
+        // NaN: no case both hit (a family with no hit states no t bound)
+        if (!Number.isNaN(s.ulpMax)) expect(s.ulpMax, 't ulps').toBeLessThanOrEqual(bound.t!);
+        if (!Number.isNaN(s.baryMax)) expect(s.baryMax, 'β/γ in u').toBeLessThanOrEqual(bound.bary!);
+        // a family stated to have hits has hits both agree on
+        if (bound.t !== undefined && bound.wrong === 0) expect(s.ulpMax, 'no common hit').not.toBeNaN();
+      },
+    );
+  });
+
+test('the report prints each stated bound beside its measured worst, and flags one exceeded', () => {
+  const fs = families.filter((f) => f.kind === 'sphere').slice(0, 2);
+  const stats = fs.map((f) => measure(f, 'stable', 'float64'));
+  const entry = { name: 'stable float64', kind: 'sphere' as const, mTestsPerS: 1, ratio: 1, families: stats };
+  const md = boundsTable([entry]).join('\n');
+  const o = stats[0];
+  expect(o.family).toBe('ordinary');
+  expect(md).toContain(`| ordinary | stable float64 | measured | 0 / 0 | ${o.ulpMax} / 256 |`);
+  // a figure over its bound is flagged, not hidden
+  const worse = { ...entry, families: [{ ...o, ulpMax: 300, misclassified: 2 }] };
+  expect(boundsTable([worse]).join('\n')).toContain('| 2 / 0 **exceeds** | 300 / 256 **exceeds** |');
+  // three.js states no bounds: no row
+  expect(
+    boundsTable([{ ...entry, name: 'three.js Ray', families: [{ ...o, method: 'three.js' }] }]).join('\n'),
+  ).not.toContain('three.js');
+});
