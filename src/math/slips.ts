@@ -15,16 +15,23 @@ export interface Slips {
    */
   rootArgWithoutR2: number;
   tWithoutR2: number;
-  /** Cramer's t without its minus sign: +[f(ak − jb) + e(jc − al) + d(bl − kc)]/M. */
+  /**
+   * Cramer's t without its minus sign: +[f(ak − jb) + e(jc − al) + d(bl − kc)]/M,
+   * rounded as the cramer kernel rounds it (times 1/M), so it is −tPlane
+   * exactly whenever M ≠ 0.
+   */
   tWrongSign: number;
   /** The inside test written with α in place of γ: β ≥ 0, α ≥ 0, β + α ≤ 1. */
   insideWithAlpha: boolean;
   /** The right inside test on the same β, γ (t range aside). */
   insideRight: boolean;
   /**
-   * The verdict of an unguarded transcription (no M = 0 test) that rejects
-   * with `if (β < 0 || γ < 0 || β + γ > 1 || t < tMin) miss`: with M = 0 every
-   * quotient is ±∞ or NaN, NaN fails every comparison, and it can report a hit.
+   * The verdict of the cramer test transcribed without its M = 0 guard, and
+   * otherwise the same test: it rejects with `if (culled || β < 0 || γ < 0 ||
+   * β + γ > 1 || t < tMin || t > tMax) miss`. With M = 0 every quotient is ±∞
+   * or NaN, NaN fails every comparison, and it can report a hit. With M ≠ 0
+   * the guard does nothing, so the verdict is the guarded one (the cramer
+   * trace's hit): a difference beside it is the guard's doing alone.
    */
   unguardedHit: boolean;
 }
@@ -43,7 +50,8 @@ export function createSlips(): Slips {
 
 /**
  * Fills `out` from the sphere trace (any method), the cramer triangle trace
- * (its a..l and M) and the inputs. Allocates nothing.
+ * (its a..l and M, traced with the same tMin, tMax and culling) and the
+ * inputs. Allocates nothing.
  */
 export function computeSlips(
   ray: Ray,
@@ -53,6 +61,7 @@ export function computeSlips(
   cramer: TriangleTrace,
   tMin: number,
   out: Slips,
+  tMax = Number.MAX_VALUE,
 ): Slips {
   const R = sphere.radius;
   const c = sphere.center;
@@ -70,16 +79,25 @@ export function computeSlips(
   out.rootArgWithoutR2 = h * h - A * ff;
   out.tWithoutR2 = (-h - (Math.sqrt(out.rootArgWithoutR2) - R * R)) / A;
   const { a, b, c: cc, d: dd, e: ee, f, g, h: hh, i, j, k, l, M } = cramer;
-  out.tWrongSign = (f * (a * k - j * b) + ee * (j * cc - a * l) + dd * (b * l - k * cc)) / M;
+  // The kernel's products and its one reciprocal (triangle.ts), unguarded:
+  // 1/0 is ±∞ where the kernel takes NaN.
+  const akjb = a * k - j * b,
+    jcal = j * cc - a * l,
+    blkc = b * l - k * cc;
+  const invM = 1 / M;
+  out.tWrongSign = (f * akjb + ee * jcal + dd * blkc) * invM;
   const beta = cramer.beta,
     gamma = cramer.gamma,
     alpha = cramer.alpha;
   out.insideRight = beta >= 0 && gamma >= 0 && beta + gamma <= 1;
   out.insideWithAlpha = beta >= 0 && alpha >= 0 && beta + alpha <= 1;
-  // The unguarded version divides even when M = 0.
-  const ub = (j * (ee * i - hh * f) + k * (g * f - dd * i) + l * (dd * hh - ee * g)) / M;
-  const ug = (i * (a * k - j * b) + hh * (j * cc - a * l) + g * (b * l - k * cc)) / M;
-  const ut = -(f * (a * k - j * b) + ee * (j * cc - a * l) + dd * (b * l - k * cc)) / M;
-  out.unguardedHit = !(ub < 0 || ug < 0 || ub + ug > 1 || ut < tMin);
+  if (M === 0) {
+    // What the transcription computes where the guard would have said miss.
+    // Culling rejects M > 0 only, so it never fires here.
+    const ub = (j * (ee * i - hh * f) + k * (g * f - dd * i) + l * (dd * hh - ee * g)) * invM;
+    const ug = (i * akjb + hh * jcal + g * blkc) * invM;
+    const ut = -(f * akjb + ee * jcal + dd * blkc) * invM;
+    out.unguardedHit = !(ub < 0 || ug < 0 || ub + ug > 1 || ut < tMin || ut > tMax);
+  } else out.unguardedHit = cramer.hit;
   return out;
 }

@@ -25,10 +25,22 @@ import {
   type V3,
 } from './generators';
 import { show, ulps } from './helpers';
+import { CONDITIONED } from '../../src/math/bounds';
+import { scaled } from '../profile';
 
-const RUNS = 400;
+// Cases per property (a quarter of them in the mutation profile, tests/profile.ts).
+const RUNS = scaled(400, 100);
+const RUNS_BOUND = scaled(1000, 250);
+const FAN_RUNS = scaled(2000, 500);
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u); // pbrt's γ(n)
+const gamma16 = gamma(16);
+const cross3 = (x: number[], y: number[]) => [
+  x[1] * y[2] - x[2] * y[1],
+  x[2] * y[0] - x[0] * y[2],
+  x[0] * y[1] - x[1] * y[0],
+];
+const dot3 = (x: number[], y: number[]) => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
 const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'exact'];
 const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
 
@@ -110,7 +122,7 @@ describe('sphere properties', () => {
     );
   });
 
-  test('stable: verdict matches exact and t within 16 ulps (its stated bound)', () => {
+  test(`stable: verdict matches exact and t within ${CONDITIONED.stableTUlps} ulps (its stated bound)`, () => {
     let hits = 0;
     fc.assert(
       fc.property(sphereCase.filter(wellConditioned), fc.constantFrom(0, 2 ** -20), (k, tMin) => {
@@ -119,17 +131,17 @@ describe('sphere properties', () => {
         expect(st.hit, show(k)).toBe(ex.hit);
         if (ex.hit) {
           hits++;
-          expect(ulps(st.t, ex.t), show(k)).toBeLessThanOrEqual(16);
-          expect(ulps(st.t0, ex.t0), show(k)).toBeLessThanOrEqual(16);
-          expect(ulps(st.t1, ex.t1), show(k)).toBeLessThanOrEqual(16);
+          expect(ulps(st.t, ex.t), show(k)).toBeLessThanOrEqual(CONDITIONED.stableTUlps);
+          expect(ulps(st.t0, ex.t0), show(k)).toBeLessThanOrEqual(CONDITIONED.stableTUlps);
+          expect(ulps(st.t1, ex.t1), show(k)).toBeLessThanOrEqual(CONDITIONED.stableTUlps);
         }
       }),
-      { seed: 15, numRuns: 1000 },
+      { seed: 15, numRuns: RUNS_BOUND },
     );
-    expect(hits).toBeGreaterThan(100);
+    expect(hits).toBeGreaterThan(RUNS_BOUND / 10);
   });
 
-  test('textbook: verdict matches exact wherever its discriminant bound certifies it; t within 4096 ulps', () => {
+  test(`textbook: verdict matches exact wherever its discriminant bound certifies it; t within ${CONDITIONED.textbookTUlps} ulps`, () => {
     let certified = 0;
     fc.assert(
       fc.property(sphereCase, (k) => {
@@ -145,11 +157,12 @@ describe('sphere properties', () => {
           expect(tb.hit, show(k)).toBe(ex.hit);
           expect(Math.sign(tb.discriminant), show(k)).toBe(Math.sign(ex.discriminant));
         }
-        if (wellConditioned(k) && ex.hit) expect(ulps(tb.t, ex.t), show(k)).toBeLessThanOrEqual(4096);
+        if (wellConditioned(k) && ex.hit)
+          expect(ulps(tb.t, ex.t), show(k)).toBeLessThanOrEqual(CONDITIONED.textbookTUlps);
       }),
-      { seed: 16, numRuns: 1000 },
+      { seed: 16, numRuns: RUNS_BOUND },
     );
-    expect(certified).toBeGreaterThan(900);
+    expect(certified).toBeGreaterThan(0.9 * RUNS_BOUND);
   });
 
   test.each([
@@ -174,27 +187,54 @@ describe('sphere properties', () => {
   });
 });
 
-const BETA_BOUND = 256 * u; // cramer, moller-trumbore, watertight on the ordinary scene
-const T_ULPS = 64;
+// cramer, moller-trumbore and watertight on the well-conditioned cases (src/math/bounds.ts)
+const BETA_BOUND = Math.max(...Object.values(CONDITIONED.triangle).map((b) => b.bary)) * u;
 
 describe('triangle properties', () => {
-  test.each(triangleMethods)('%s: a hit lies on the triangle’s plane, inside it', (method) => {
-    fc.assert(
-      fc.property(triangleCase, (k) => {
-        const tr = traceT(k, method);
-        if (!tr.hit) return;
-        // p = αa + βb + γc within rounding of e + t·d
-        const q = [0, 1, 2].map((i) => tr.alpha * k.a[i] + tr.beta * k.b[i] + tr.gamma * k.c[i]);
-        const p = [tr.point.x, tr.point.y, tr.point.z];
-        const scale = 64 + Math.abs(tr.t) * Math.hypot(...k.d);
-        for (let i = 0; i < 3; i++) expect(Math.abs(p[i] - q[i]), show(k)).toBeLessThanOrEqual(2 ** -40 * scale);
-        expect(tr.beta).toBeGreaterThanOrEqual(0);
-        expect(tr.gamma).toBeGreaterThanOrEqual(0);
-        expect(tr.beta + tr.gamma).toBeLessThanOrEqual(1);
-      }),
-      { seed: 21, numRuns: RUNS },
-    );
-  });
+  test.each(triangleMethods)(
+    '%s: a hit point p = e + t·d lies on the triangle’s plane, inside it (by its own barycentrics)',
+    (method) => {
+      // Inside-ness checked from p alone, not from the β, γ the method decided
+      // with: p − a = β'e1 + γ'e2 + (off-plane part), so β' = n·((p − a) × e2)/|n|²
+      // and γ' = n·(e1 × (p − a))/|n|² with n = e1 × e2.
+      let hits = 0;
+      fc.assert(
+        fc.property(triangleCase, (k) => {
+          const tr = traceT(k, method);
+          if (!tr.hit) return;
+          hits++;
+          const p = [0, 1, 2].map((i) => k.e[i] + tr.t * k.d[i]);
+          const e1 = [0, 1, 2].map((i) => k.b[i] - k.a[i]),
+            e2 = [0, 1, 2].map((i) => k.c[i] - k.a[i]),
+            w = [0, 1, 2].map((i) => p[i] - k.a[i]);
+          const n = cross3(e1, e2),
+            nn = dot3(n, n),
+            nl = Math.sqrt(nn);
+          const beta = dot3(cross3(w, e2), n) / nn,
+            gamma = dot3(cross3(e1, w), n) / nn;
+          // p's error: t within the method's tPlane bound (64 ulps at most on
+          // these cases, robust and exact 4) times |d|, plus e + t·d's two
+          // roundings per coordinate: δp ≤ (64·2⁻⁵²|t||d| + 2u(|e| + |t||d|)).
+          const td = Math.abs(tr.t) * Math.hypot(...k.d);
+          const dp = 64 * 2 * u * td + 2 * u * (Math.hypot(...k.e) + td);
+          // δβ ≤ δp·|e2|/|n| (and |e1| for γ), plus the rounding of this very
+          // evaluation: a few u of |w||e2|/|n|, counted as γ(16).
+          const tolB = ((dp + gamma16 * Math.hypot(...w)) * Math.hypot(...e2)) / nl,
+            tolG = ((dp + gamma16 * Math.hypot(...w)) * Math.hypot(...e1)) / nl;
+          const msg = show({ k, t: tr.t });
+          expect(Math.abs(dot3(w, n) / nl), `${msg} off the plane`).toBeLessThanOrEqual(
+            dp + gamma16 * Math.hypot(...w),
+          );
+          expect(beta, msg).toBeGreaterThanOrEqual(-tolB);
+          expect(gamma, msg).toBeGreaterThanOrEqual(-tolG);
+          expect(beta + gamma, msg).toBeLessThanOrEqual(1 + tolB + tolG);
+        }),
+        { seed: 21, numRuns: RUNS },
+      );
+      // the generator aims at (β, γ) in [−0.3, 1.3]²: the triangle is 0.5 of that 2.56, about a fifth hit
+      expect(hits).toBeGreaterThan(RUNS / 10);
+    },
+  );
 
   test.each(triangleMethods)('%s: translating by grid vectors leaves t, β, γ unchanged, bit for bit', (method) => {
     fc.assert(
@@ -259,25 +299,28 @@ describe('triangle properties', () => {
   );
 
   test.each(['cramer', 'moller-trumbore', 'watertight'] as const)(
-    '%s: β, γ within 256·2⁻⁵³, tPlane within 64 ulps of exact; verdict matches outside that margin',
+    '%s: β, γ and tPlane within the stated bound of exact; the verdict exact’s outside the β, γ margin',
     (method) => {
+      const BETA = CONDITIONED.triangle[method].bary * u,
+        T_ULPS = CONDITIONED.triangle[method].tUlps;
       let decided = 0;
       fc.assert(
         fc.property(triangleCase, (k) => {
           const ex = traceT(k, 'exact'),
             tr = traceT(k, method);
           const msg = show(k);
-          expect(Math.abs(tr.beta - ex.beta), msg).toBeLessThanOrEqual(BETA_BOUND);
-          expect(Math.abs(tr.gamma - ex.gamma), msg).toBeLessThanOrEqual(BETA_BOUND);
+          expect(Math.abs(tr.beta - ex.beta), msg).toBeLessThanOrEqual(BETA);
+          expect(Math.abs(tr.gamma - ex.gamma), msg).toBeLessThanOrEqual(BETA);
           expect(ulps(tr.tPlane, ex.tPlane), msg).toBeLessThanOrEqual(T_ULPS);
-          if (Math.min(Math.abs(ex.alpha), Math.abs(ex.beta), Math.abs(ex.gamma)) > BETA_BOUND) {
+          // α = 1 − β − γ carries both errors and one rounding
+          if (Math.min(Math.abs(ex.alpha), Math.abs(ex.beta), Math.abs(ex.gamma)) > 2 * BETA + u) {
             decided++;
             expect(tr.hit, msg).toBe(ex.hit);
           }
         }),
-        { seed: 25, numRuns: 1000 },
+        { seed: 25, numRuns: RUNS_BOUND },
       );
-      expect(decided).toBeGreaterThan(900);
+      expect(decided).toBeGreaterThan(0.9 * RUNS_BOUND);
     },
   );
 
@@ -337,9 +380,9 @@ describe('triangle properties', () => {
           if (exact) expect(method, show({ e, d })).toBe(true);
         },
       ),
-      { seed: 27, numRuns: 2000 },
+      { seed: 27, numRuns: FAN_RUNS },
     );
-    expect(onFan).toBeGreaterThan(1900);
+    expect(onFan).toBeGreaterThan(0.95 * FAN_RUNS);
   });
 });
 

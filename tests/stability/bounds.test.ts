@@ -7,15 +7,20 @@ import { describe, expect, test } from 'vitest';
 import { SPHERE_CORES, TRIANGLE_CORES } from '../../src/math';
 import { BOUNDS, boundOf, INF, SPHERE_FAMILY_IDS, TRIANGLE_FAMILY_IDS } from '../../src/math/bounds';
 import { SPHERE_CORES_32, TRIANGLE_CORES_32 } from '../../src/math/trace';
-import { measure, sphereFamilies, triangleFamilies, type Family } from '../../src/bench/hardcases';
+import {
+  measure,
+  ORDINARY_CASES as ORDINARY,
+  sphereFamilies,
+  triangleFamilies,
+  type Family,
+} from '../../src/bench/hardcases';
 import { boundsTable } from '../../src/bench/report';
+import { scaled } from '../profile';
 
 // The report's cases: buildEntries(…, 400) in src/bench/entries.ts, and the
-// bench scene's 65,536. Mutation testing's fast profile (npm run mutate) takes
-// fewer; every family is generated in sequence from its seed, so fewer cases
-// are the first of these, and a bound that holds on all holds on them.
-const CASES = Number(process.env.RAYLAB_CASES ?? 400);
-const ORDINARY_CASES = Number(process.env.RAYLAB_ORDINARY_CASES ?? 65536);
+// bench scene's 65,536 (fewer, the first of them, in the mutation profile).
+const CASES = scaled(400, 100);
+const ORDINARY_CASES = scaled(ORDINARY, 4096);
 const families: Family[] = [...sphereFamilies(CASES, ORDINARY_CASES), ...triangleFamilies(CASES, ORDINARY_CASES)];
 const kinds = { sphere: SPHERE_FAMILY_IDS, triangle: TRIANGLE_FAMILY_IDS } as const;
 

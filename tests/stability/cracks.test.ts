@@ -3,14 +3,17 @@
 // precisions; watertight and robust let none through and hit nothing falsely.
 import { afterAll, expect, test } from 'vitest';
 import { castCracks } from '../../src/bench/cracks';
+import { scaled } from '../profile';
 
+// 128 × 128 pixels (32 × 32, the window's centre at the same zoom, in the mutation profile).
+const SIZE = scaled(128, 32);
 const rows: string[] = [];
 afterAll(() => console.log(rows.join('\n')));
 const cast = (method: 'cramer' | 'moller-trumbore' | 'watertight' | 'robust', precision: 'float64' | 'float32') => {
-  const r = castCracks({ mesh: 'fan', aim: 'vertex', method, precision, ulpsPerPixel: 0.25, size: 128 });
+  const r = castCracks({ mesh: 'fan', aim: 'vertex', method, precision, ulpsPerPixel: 0.25, size: SIZE });
   rows.push(`fan apex, ¼ ulp/pixel: ${method} ${precision}: ${r.cracks} cracks, ${r.falseHits} false hits`);
   // the window lies inside the fan: the reference hits every pixel
-  expect(r.referenceHits).toBe(128 * 128);
+  expect(r.referenceHits).toBe(SIZE * SIZE);
   return r;
 };
 

@@ -8,8 +8,8 @@ import { traceTriangle, ulpDistance } from '../../src/math';
 import { boundOf } from '../../src/math/bounds';
 import { measure, sphereFamilies, triangleFamilies } from '../../src/bench/hardcases';
 
-// Fewer cases in mutation testing's fast profile: the first of the same cases.
-const N = Number(process.env.RAYLAB_CASES ?? 400);
+// The report's 400 cases a family (cheap: no ordinary scene here).
+const N = 400;
 const spheres = sphereFamilies(N, 0);
 const triangles = triangleFamilies(N, 0);
 const fam = (id: string) => [...spheres, ...triangles].find((f) => f.id === id)!;
