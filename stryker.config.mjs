@@ -12,8 +12,12 @@ const config = {
   // fuzzing scaled down by the environment the `mutate` script sets.
   vitest: { configFile: 'stryker.vitest.config.ts', related: false },
   mutate: ['src/math/**/*.ts', '!src/math/index.ts', '!src/math/types.ts'],
-  // Each mutant runs only the tests that reach it.
+  // Each mutant runs only the tests that reach it. Static mutants (module-level
+  // code such as constant tables) reach every test: each would cost a whole
+  // run of the suite, about half the total time; they are left out
+  // (docs/mutation.md counts them and says how to include them).
   coverageAnalysis: 'perTest',
+  ignoreStatic: true,
   // A re-run tests only mutants whose code or covering tests changed; the
   // file is committed so the next run starts from this one.
   incremental: true,

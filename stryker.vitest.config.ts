@@ -6,6 +6,8 @@ import { defineConfig } from 'vitest/config';
 export default defineConfig({
   test: {
     include: ['tests/math/**/*.test.ts', 'tests/stability/**/*.test.ts'],
+    // purity reads the sources, which Stryker has instrumented (with globalThis): it checks files, not behaviour
+    exclude: ['tests/math/purity.test.ts'],
     environment: 'node',
     // Instrumented code runs several times slower than plain.
     testTimeout: 120_000,

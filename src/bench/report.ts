@@ -16,7 +16,7 @@ export function markdown(entries: Entry[], header: string): string {
     // Triangles add the largest β/γ error (units of u) to each family's cell.
     const tri = kind === 'triangle';
     lines.push(
-      `| method | M tests/s | × three.js | wrong verdicts | ${fams.map((f) => `${f}: wrong / t ulps median, p99, max${tri ? ' / β,γ max (u)' : ''}`).join(' | ')} |`,
+      `| method | M tests/s | × three.js | wrong verdicts (hard cases) | ${fams.map((f) => `${f}: wrong / t ulps median, p99, max${tri ? ' / β,γ max (u)' : ''}`).join(' | ')} |`,
       `|---|---:|---:|---:|${fams.map(() => '---:').join('|')}|`,
     );
     for (const e of es) {

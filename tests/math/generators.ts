@@ -1,11 +1,13 @@
-// Seeded fast-check generators for the "ordinary scene" the methods' stated
-// bounds refer to: coordinates within ±20, spheres of radius 0.5 to 5,
-// triangles with no angle under 10°, rays aimed near the primitive.
+// Seeded fast-check generators for the well-conditioned cases the property
+// tests' bounds refer to (src/math/bounds.ts, CONDITIONED): coordinates within
+// ±20, spheres of radius 0.5 to 5, triangles with no angle under 10°, rays
+// aimed near the primitive. (The benchmark's ordinary scene is
+// src/bench/scene.ts; its bounds are the 'ordinary' family's.)
 import fc from 'fast-check';
 
 export type V3 = [number, number, number];
 // k·2⁻²⁶ for an integer k: ordinary magnitudes, no subnormals or 1e-300s
-// (those are the precision issue's hard cases, not the ordinary scene).
+// (those are the precision issue’s hard cases, not these well-conditioned ones).
 const num = (min: number, max: number) =>
   fc.integer({ min: Math.ceil(min * 2 ** 26), max: Math.floor(max * 2 ** 26) }).map((k) => k / 2 ** 26);
 const vec = (min: number, max: number) => fc.tuple(num(min, max), num(min, max), num(min, max));

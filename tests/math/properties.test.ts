@@ -49,7 +49,7 @@ const traceS = (k: SphereCase, method: SphereMethod, tMin?: number) =>
 const traceT = (k: TriangleCase, method: TriangleMethod) =>
   traceTriangle(toRay(k.e, k.d), toTriangle(k.a, k.b, k.c), { method });
 
-/** The ordinary scene's conditioning: not within 1% of grazing, origin not within 1% of R of the surface. */
+/** The well-conditioned cases: not within 1% of grazing, origin not within 1% of R of the surface. */
 function wellConditioned(k: SphereCase): boolean {
   const ex = traceS(k, 'exact');
   const f = Math.hypot(k.e[0] - k.c[0], k.e[1] - k.c[1], k.e[2] - k.c[2]);

@@ -13,8 +13,10 @@ import {
   sphereFamilies,
   triangleFamilies,
   type Family,
+  type FamilyStats,
 } from '../../src/bench/hardcases';
 import { boundsTable } from '../../src/bench/report';
+import { errorRate, wrongOf } from '../../src/bench/summary';
 import { scaled } from '../profile';
 
 // The report's cases: buildEntries(…, 400) in src/bench/entries.ts, and the
@@ -88,4 +90,18 @@ test('the report prints each stated bound beside its measured worst, and flags o
   expect(
     boundsTable([{ ...entry, name: 'three.js Ray', families: [{ ...o, method: 'three.js' }] }]).join('\n'),
   ).not.toContain('three.js');
+});
+
+test('the plotted wrong-verdict rate counts the hard cases only, not the ordinary scene’s many easy ones', () => {
+  const f = (family: string, misclassified: number, cases: number, cracks = 0) =>
+    ({ family, method: 'm', precision: 'float64', cases, misclassified, cracks }) as FamilyStats;
+  const e = {
+    name: 'm',
+    kind: 'sphere' as const,
+    mTestsPerS: 1,
+    ratio: 1,
+    families: [f('ordinary', 5, 65536), f('tiny-far', 3, 400), f('fan-edges', 1, 100, 2)],
+  };
+  expect(wrongOf(e)).toEqual({ wrong: 6, cases: 500 });
+  expect(errorRate(e)).toBe(6 / 500);
 });

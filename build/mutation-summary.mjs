@@ -1,0 +1,47 @@
+// node build/mutation-summary.mjs [reports/mutation/mutation.json ...]
+// Prints, from Stryker's JSON report(s), the Markdown docs/mutation.md is
+// written from: the score per file (killed + timeout over all but ignored and
+// compile errors, Stryker's "total" score) and each surviving or uncovered
+// mutant with its line and replacement, for the notes beside it.
+import { readFileSync } from 'node:fs';
+
+const paths = process.argv.length > 2 ? process.argv.slice(2) : ['reports/mutation/mutation.json'];
+const files = {};
+for (const p of paths) Object.assign(files, JSON.parse(readFileSync(p, 'utf8')).files);
+
+const count = (ms, s) => ms.filter((m) => m.status === s).length;
+const rows = [];
+let K = 0,
+  V = 0;
+for (const [name, f] of Object.entries(files).sort()) {
+  const ms = f.mutants;
+  const killed = count(ms, 'Killed') + count(ms, 'Timeout');
+  const valid = ms.filter((m) => !['Ignored', 'CompileError', 'RuntimeError'].includes(m.status)).length;
+  K += killed;
+  V += valid;
+  rows.push(
+    `| ${name} | ${valid ? ((100 * killed) / valid).toFixed(1) : '—'}% | ${count(ms, 'Killed')} | ${count(ms, 'Timeout')} | ${count(ms, 'Survived')} | ${count(ms, 'NoCoverage')} | ${count(ms, 'Ignored')} |`,
+  );
+}
+console.log('| file | score | killed | timeout | survived | no coverage | ignored (static) |');
+console.log('|---|---:|---:|---:|---:|---:|---:|');
+console.log(rows.join('\n'));
+console.log(`| all | ${V ? ((100 * K) / V).toFixed(1) : '—'}% | | | | | |\n`);
+for (const [name, f] of Object.entries(files).sort()) {
+  const lines = f.source.split('\n');
+  const open = f.mutants.filter((m) => m.status === 'Survived' || m.status === 'NoCoverage');
+  if (!open.length) continue;
+  console.log(`#### ${name}\n`);
+  for (const m of open.sort((a, b) => a.location.start.line - b.location.start.line)) {
+    const { start, end } = m.location;
+    const orig =
+      start.line === end.line
+        ? lines[start.line - 1].slice(start.column - 1, end.column - 1)
+        : lines[start.line - 1].slice(start.column - 1) + ' …';
+    const clip = (s) => (s.length > 70 ? s.slice(0, 67) + '…' : s).replace(/\|/g, '\\|').replace(/\n\s*/g, ' ');
+    console.log(
+      `- ${name.split('/').pop()}:${start.line} ${m.mutatorName}${m.status === 'NoCoverage' ? ' (no coverage)' : ''}: \`${clip(orig)}\` → \`${clip(m.replacement ?? '')}\``,
+    );
+  }
+  console.log('');
+}
