@@ -18,7 +18,29 @@ function slips(r: Ray, s: Sphere, t: Triangle, opts: { tMin?: number; cull?: boo
   return { out: computeSlips(r, s, t, st, cramer, tMin, createSlips()), st, cramer };
 }
 
+test('a fresh Slips holds NaN and false until computed', () => {
+  const s = createSlips();
+  for (const x of [
+    s.inwardNormal.x,
+    s.inwardNormal.y,
+    s.inwardNormal.z,
+    s.rootArgWithoutR2,
+    s.tWithoutR2,
+    s.tWrongSign,
+  ])
+    expect(x).toBeNaN();
+  expect([s.insideWithAlpha, s.insideRight, s.unguardedHit]).toEqual([false, false, false]);
+});
+
 describe('the inward normal', () => {
+  test('c = (1, 1, 1), R = 3, e = (3, 5, 5), d = −(1, 2, 2): hit (2, 3, 3) at t = 1; the slip is the right normal negated', () => {
+    // f = (2, 4, 4), A = 9, h = −18, C = 27, l = 0: roots C/q = 27/27 = 1 and q/A = 3, all exact
+    const { out, st } = slips(ray(v(3, 5, 5), v(-1, -2, -2)), sphere(v(1, 1, 1), 3), T);
+    expect(st.t).toBe(1);
+    expect(st.point).toEqual({ x: 2, y: 3, z: 3 });
+    expect(st.normal).toEqual({ x: 1 / 3, y: 2 / 3, z: 2 / 3 });
+    expect(out.inwardNormal).toEqual({ x: -1 / 3, y: -2 / 3, z: -2 / 3 });
+  });
   test('e = (0, 0, −5), d = +z, unit sphere: hit at (0, 0, −1), right normal (0, 0, −1), slip (0, 0, 1)', () => {
     const { out, st } = slips(ray(v(0, 0, -5), v(0, 0, 1)), S, T);
     expect(st.t).toBe(4);
@@ -39,9 +61,9 @@ describe('the inward normal', () => {
 });
 
 describe('−R² pulled out of the root', () => {
-  test('through the centre: e = (0, 0, −5), d = +z, R = 1: the slip’s root argument is 0 and t = 6, not 4', () => {
+  test('through the centre: e = c + (0, 0, −5), d = +z, R = 1: the slip’s root argument is 0 and t = 6, not 4', () => {
     // f = (0, 0, −5), d·f = −5, (d·f)² − (d·d)(f·f) = 25 − 25 = 0; t = (5 − √0 + 1)/1
-    const { out, st } = slips(ray(v(0, 0, -5), v(0, 0, 1)), S, T);
+    const { out, st } = slips(ray(v(1, 2, -2), v(0, 0, 1)), sphere(v(1, 2, 3), 1), T);
     expect(out.rootArgWithoutR2).toBe(0);
     expect(out.tWithoutR2).toBe(6);
     expect(st.t).toBe(4);
@@ -51,6 +73,12 @@ describe('−R² pulled out of the root', () => {
     expect(out.rootArgWithoutR2).toBe(-0.25);
     expect(out.tWithoutR2).toBeNaN();
     expect(st.t).toBeCloseTo(5 - Math.sqrt(0.75), 15);
+  });
+  test('d = (3, 4, 0), f = (−6, −8, 0), R = 5: d·f = −50, argument 2500 − 25·100 = 0, t = (50 + 25)/25 = 3, not 1', () => {
+    const { out, st } = slips(ray(v(-5, -6, 2), v(3, 4, 0)), sphere(v(1, 2, 2), 5), T);
+    expect(out.rootArgWithoutR2).toBe(0);
+    expect(out.tWithoutR2).toBe(3);
+    expect(st.t).toBe(1);
   });
   test('d not unit: d = (0, 0, 2), R = 2: argument 100 − 4·25 = 0, t = (10 + 4)/4 = 3.5, not 1.5', () => {
     const { out, st } = slips(ray(v(0, 0, -5), v(0, 0, 2)), sphere(v(0, 0, 0), 2), T);
@@ -117,6 +145,15 @@ describe('the inside test with α for γ', () => {
     expect(inside(2, 0.25)).toEqual([false, false]);
     expect(inside(-0.25, 0.5)).toEqual([false, false]);
   });
+  test('on the edges themselves (β = 0, γ = 0, β + γ = 1, α = 0): inside for both, a closed triangle', () => {
+    expect(inside(0, 0.5)).toEqual([true, true]);
+    expect(inside(0.5, 0)).toEqual([true, true]);
+    expect(inside(0.25, 0.75)).toEqual([true, true]);
+    expect(inside(0, 0)).toEqual([true, true]);
+  });
+  test('β + γ = 1.25 with α = −¼: outside for both (the sum, not the difference, is tested)', () => {
+    expect(inside(0.75, 0.5)).toEqual([false, false]);
+  });
   test('at an edge only the rounding differs: β = ½, γ = −10⁻¹⁷, α = ½ as rounded — the slip says inside', () => {
     // β + α = 1 ≤ 1 although γ < 0: the slip tests γ ≥ 0 through 1 − β − γ, which rounded
     expect(inside(0.5, -1e-17, 0.5)).toEqual([true, false]);
@@ -164,6 +201,59 @@ describe('M = 0 without a guard', () => {
       }),
       { seed: 33, numRuns: 300 },
     );
+  });
+  test('M = 0 on integer triangles and rays: the unguarded verdict from quotients ±∞ or NaN, numerators by triple products', () => {
+    // Cramer's system [a − b, a − c, d](β, γ, t) = a − e: β = det(a − e, a − c, d)/M,
+    // γ = det(a − b, a − e, d)/M, t = det(a − b, a − c, a − e)/M, M = det(a − b, a − c, d).
+    // Small integers: every product and sum is exact, and d = n × w makes M = 0 exactly.
+    const det = (p: number[], q: number[], r: number[]) =>
+      p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) + p[2] * (q[0] * r[1] - q[1] * r[0]);
+    const int = fc.integer({ min: -3, max: 3 });
+    const vec = fc.tuple(int, int, int);
+    const seen = new Set<string>();
+    fc.assert(
+      fc.property(
+        vec,
+        vec,
+        vec,
+        vec,
+        vec,
+        fc.constantFrom(0, 1),
+        fc.constantFrom(Number.MAX_VALUE, 2),
+        (a, b, c, w, e, tMin, tMax) => {
+          const sub = (p: number[], q: number[]) => [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+          const cr = (p: number[], q: number[]) => [
+            p[1] * q[2] - p[2] * q[1],
+            p[2] * q[0] - p[0] * q[2],
+            p[0] * q[1] - p[1] * q[0],
+          ];
+          const n = cr(sub(b, a), sub(c, a));
+          const d = cr(n, w);
+          if (n.every((x) => x === 0) || d.every((x) => x === 0)) return;
+          const r = ray(v(e[0], e[1], e[2]), v(d[0], d[1], d[2]));
+          const t3 = tri(v(a[0], a[1], a[2]), v(b[0], b[1], b[2]), v(c[0], c[1], c[2]));
+          const st = traceSphere(r, S);
+          const cramer = traceTriangle(r, t3, { method: 'cramer', tMin, tMax });
+          expect(cramer.M === 0).toBe(true); // +0 or −0
+          expect(cramer.hit).toBe(false);
+          const inv = 1 / cramer.M; // ±∞, with the sign of the zero the kernel computed
+          const ab = sub(a, b),
+            ac = sub(a, c),
+            ae = sub(a, e);
+          const ub = det(ae, ac, d) * inv,
+            ug = det(ab, ae, d) * inv,
+            ut = det(ab, ac, ae) * inv;
+          const want = !(ub < 0 || ug < 0 || ub + ug > 1 || ut < tMin || ut > tMax);
+          seen.add(`${want} ${Math.sign(ub)} ${Math.sign(ug)} ${Math.sign(ut)}`);
+          expect(computeSlips(r, S, t3, st, cramer, tMin, createSlips(), tMax).unguardedHit).toBe(want);
+        },
+      ),
+      { seed: 34, numRuns: 600 },
+    );
+    // hits and misses, and quotients of every sign and NaN, were met
+    expect([...seen].some((k) => k.startsWith('true'))).toBe(true);
+    expect([...seen].some((k) => k.startsWith('false'))).toBe(true);
+    expect(seen.size).toBeGreaterThan(8);
   });
   test('bad input (M is NaN): no slip is blamed on the guard', () => {
     const { out, cramer } = slips(ray(v(NaN, 0, 1), v(0, 0, -1)), S, T);

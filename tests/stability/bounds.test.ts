@@ -5,7 +5,7 @@
 // figure without a stated bound.
 import { describe, expect, test } from 'vitest';
 import { SPHERE_CORES, TRIANGLE_CORES } from '../../src/math';
-import { BOUNDS, boundOf, INF, SPHERE_FAMILY_IDS, TRIANGLE_FAMILY_IDS } from '../../src/math/bounds';
+import { basisOf, BOUNDS, boundOf, INF, SPHERE_FAMILY_IDS, TRIANGLE_FAMILY_IDS } from '../../src/math/bounds';
 import { SPHERE_CORES_32, TRIANGLE_CORES_32 } from '../../src/math/trace';
 import {
   measure,
@@ -104,4 +104,23 @@ test('the plotted wrong-verdict rate counts the hard cases only, not the ordinar
   };
   expect(wrongOf(e)).toEqual({ wrong: 6, cases: 500 });
   expect(errorRate(e)).toBe(6 / 500);
+});
+
+test('boundOf and basisOf find the entry of the kind, method and precision asked, and none for others', () => {
+  expect(boundOf('sphere', 'stable', 'float64', 'ordinary')).toEqual({ wrong: 0, t: 256 });
+  expect(boundOf('sphere', 'stable', 'float32', 'ordinary')).toEqual({ wrong: 0, t: 1024 });
+  expect(boundOf('sphere', 'textbook', 'float64', 'ordinary')).toEqual({ wrong: 0, t: 2 ** 16 });
+  expect(boundOf('triangle', 'robust', 'float64', 'ordinary')).toEqual({ wrong: 0, t: 4, bary: 1 });
+  expect(boundOf('sphere', 'robust', 'float64', 'ordinary')).toEqual({ wrong: 0, t: 4 });
+  expect(boundOf('triangle', 'stable', 'float64', 'ordinary')).toBeUndefined();
+  expect(boundOf('sphere', 'three.js', 'float64', 'ordinary')).toBeUndefined();
+  expect(boundOf('sphere', 'stable', 'float64', 'no-such-family')).toBeUndefined();
+  expect(basisOf('triangle', 'watertight', 'float64', 'cracks')).toBe('derived');
+  expect(basisOf('triangle', 'watertight', 'float32', 'cracks')).toBe('derived');
+  expect(basisOf('triangle', 'watertight', 'float64', 't')).toBe('measured');
+  expect(basisOf('triangle', 'cramer', 'float64', 'cracks')).toBe('measured');
+  expect(basisOf('sphere', 'robust', 'float64', 't')).toBe('derived');
+  expect(basisOf('triangle', 'robust', 'float64', 'cracks')).toBe('derived');
+  expect(basisOf('sphere', 'watertight', 'float64', 'cracks')).toBeUndefined();
+  expect(basisOf('sphere', 'three.js', 'float64', 'wrong')).toBeUndefined();
 });
