@@ -24,7 +24,9 @@ const config = {
   incrementalFile: 'docs/mutation/stryker-incremental.json',
   // Two cores shared with others: one test process.
   concurrency: 1,
-  timeoutMS: 20000,
+  // a mutant whose tests run past twice their normal time plus this is a timeout (counted as killed:
+  // typically a loop mutant that never ends)
+  timeoutMS: 5000,
   timeoutFactor: 2,
   reporters: ['clear-text', 'progress', 'json'],
   jsonReporter: { fileName: 'reports/mutation/mutation.json' },

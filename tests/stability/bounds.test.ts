@@ -72,6 +72,8 @@ for (const b of BOUNDS)
         // a family stated to have hits has hits both agree on
         if (bound.t !== undefined && bound.wrong === 0) expect(s.ulpMax, 'no common hit').not.toBeNaN();
       },
+      // the ordinary scene's 65,536 cases (and β, γ by trace for triangles): a second or two alone, more on a busy machine
+      60_000,
     );
   });
 

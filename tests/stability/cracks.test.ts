@@ -7,6 +7,8 @@ import { scaled } from '../profile';
 
 // 128 × 128 pixels (32 × 32, the window's centre at the same zoom, in the mutation profile).
 const SIZE = scaled(128, 32);
+// Deterministic but heavy (robust casts 16k rays, exact on the hard ones): seconds alone, more on a busy machine.
+const SLOW = 120_000;
 const rows: string[] = [];
 afterAll(() => console.log(rows.join('\n')));
 const cast = (method: 'cramer' | 'moller-trumbore' | 'watertight' | 'robust', precision: 'float64' | 'float32') => {
@@ -17,18 +19,26 @@ const cast = (method: 'cramer' | 'moller-trumbore' | 'watertight' | 'robust', pr
   return r;
 };
 
-test.each(['cramer', 'moller-trumbore'] as const)('%s cracks at the shared vertex, float32 and float64', (m) => {
-  for (const p of ['float32', 'float64'] as const) expect(cast(m, p).cracks, p).toBeGreaterThan(0);
-});
+test.each(['cramer', 'moller-trumbore'] as const)(
+  '%s cracks at the shared vertex, float32 and float64',
+  (m) => {
+    for (const p of ['float32', 'float64'] as const) expect(cast(m, p).cracks, p).toBeGreaterThan(0);
+  },
+  SLOW,
+);
 
-test('watertight (both precisions) and robust: no cracks, no false hits', () => {
-  for (const [m, p] of [
-    ['watertight', 'float32'],
-    ['watertight', 'float64'],
-    ['robust', 'float64'],
-  ] as const) {
-    const r = cast(m, p);
-    expect(r.cracks, `${m} ${p}`).toBe(0);
-    expect(r.falseHits, `${m} ${p}`).toBe(0);
-  }
-});
+test(
+  'watertight (both precisions) and robust: no cracks, no false hits',
+  () => {
+    for (const [m, p] of [
+      ['watertight', 'float32'],
+      ['watertight', 'float64'],
+      ['robust', 'float64'],
+    ] as const) {
+      const r = cast(m, p);
+      expect(r.cracks, `${m} ${p}`).toBe(0);
+      expect(r.falseHits, `${m} ${p}`).toBe(0);
+    }
+  },
+  SLOW,
+);
