@@ -10,6 +10,7 @@ import {
   createSlips,
   createSphereTrace,
   createTriangleTrace,
+  hasPrecision,
   traceSphere,
   traceTriangle,
   type Ray,
@@ -56,12 +57,14 @@ const traces = { sphere: sphereTrace, triangle: triTrace };
 function retrace(s: AppState): void {
   sphere.radius = s.radius;
   sphereOpts.method = s.sphereMethod;
-  sphereOpts.precision = s.precision;
+  // A method that has no version in the chosen precision (robust, exact in
+  // float32) runs in its own default: the math throws for combinations that do not exist.
+  sphereOpts.precision = hasPrecision('sphere', s.sphereMethod, s.precision) ? s.precision : 'float64';
   sphereOpts.tMin = exactSphereOpts.tMin = s.tMin;
   traceSphere(ray, sphere, sphereOpts, sphereTrace);
   traceSphere(ray, sphere, exactSphereOpts, sphereExact);
   triOpts.method = s.triangleMethod;
-  triOpts.precision = s.precision;
+  triOpts.precision = hasPrecision('triangle', s.triangleMethod, s.precision) ? s.precision : 'float64';
   triOpts.cullBackfaces = cramerOpts.cullBackfaces = exactTriOpts.cullBackfaces = s.cullBackfaces;
   triOpts.tMin = cramerOpts.tMin = exactTriOpts.tMin = s.tMin;
   traceTriangle(ray, triangle, triOpts, triTrace);

@@ -2,6 +2,7 @@
 // precision with a kernel) and turning timings into report entries with the
 // hard-case error figures, three.js included.
 import {
+  batchCombinations,
   intersectSpheres,
   intersectTriangles,
   type Precision,
@@ -16,21 +17,11 @@ import type { Entry } from './summary';
 
 export type Contender = { method: string; precision: Precision };
 
-export const SPHERE_CONTENDERS: Contender[] = [
-  { method: 'textbook', precision: 'float64' },
-  { method: 'stable', precision: 'float64' },
-  { method: 'robust', precision: 'float64' },
-  { method: 'textbook', precision: 'float32' },
-  { method: 'stable', precision: 'float32' },
-];
+/** Every sphere method × precision with a batch kernel (the registry's), float64 first. */
+export const SPHERE_CONTENDERS: Contender[] = batchCombinations('sphere');
 
-export const TRIANGLE_CONTENDERS: Contender[] = [
-  ...['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
-    { method, precision: 'float64' as Precision },
-    { method, precision: 'float32' as Precision },
-  ]),
-  { method: 'robust', precision: 'float64' },
-];
+/** Every triangle method × precision with a batch kernel, float64 first. */
+export const TRIANGLE_CONTENDERS: Contender[] = batchCombinations('triangle');
 
 export const label = (m: Contender) => `${m.method} ${m.precision}`;
 

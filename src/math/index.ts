@@ -1,6 +1,6 @@
 // raylab's math: ray–sphere and ray–triangle intersection, pure TypeScript
 // with no DOM, no three.js and no dependencies. The contract is in
-// ../shared/DESIGN.md; tests/math holds it to it.
+// docs/architecture.md; tests/math holds it to it.
 
 export type { Vec3 } from './vec3';
 export { vec3, dot, sub, cross, length, rayPoint, sphereNormal, copy, set } from './vec3';
@@ -29,6 +29,21 @@ export {
   SPHERE_CORES,
   TRIANGLE_CORES,
 } from './trace';
+export {
+  PRECISIONS,
+  DEFAULT_PRECISION,
+  DEFAULT_SPHERE_METHOD,
+  DEFAULT_TRIANGLE_METHOD,
+  SPHERE_REGISTRY,
+  TRIANGLE_REGISTRY,
+  methodsOf,
+  precisionsOf,
+  hasPrecision,
+  batchCombinations,
+  infoOf,
+  kernelOf,
+} from './registry';
+export type { Kind, MethodInfo, SphereKernel, TriangleKernel } from './registry';
 export { intersectSpheres, intersectTriangles } from './batch';
 export type { SphereBatchOptions, TriangleBatchOptions } from './batch';
 export { sphereTextbook, sphereStable } from './sphere';

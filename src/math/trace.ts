@@ -2,20 +2,20 @@
 // intermediate kept for the page. The trace object doubles as the method's
 // steps object, so passing `out` lets a caller trace without allocating.
 
-import { sphereExact, triangleDegenerateExact, triangleExact } from './exact';
+import { triangleDegenerateExact } from './exact';
+import { sphereInputCode32, triangleInputCode32 } from './float32';
 import {
-  sphereInputCode32,
-  sphereStable32,
-  sphereTextbook32,
-  triangleCramer32,
-  triangleInputCode32,
-  triangleMollerTrumbore32,
-  triangleWatertight32,
-} from './float32';
-import { sphereRobust } from './robust';
-import { triangleRobust } from './robustTriangle';
-import { sphereStable, sphereTextbook } from './sphere';
-import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
+  DEFAULT_PRECISION,
+  DEFAULT_SPHERE_METHOD,
+  DEFAULT_TRIANGLE_METHOD,
+  infoOf,
+  kernelOf,
+  methodsOf,
+  SPHERE_REGISTRY,
+  TRIANGLE_REGISTRY,
+  type SphereKernel,
+  type TriangleKernel,
+} from './registry';
 import type {
   Precision,
   Ray,
@@ -31,8 +31,8 @@ import type {
 import { BAD_RANGE, DEGENERATE, OK, REASONS, resolveRange, sphereInputCode, triangleInputCode } from './validate';
 import type { Vec3 } from './vec3';
 
-export type SphereCore = typeof sphereStable;
-export type TriangleCore = typeof triangleCramer;
+export type SphereCore = SphereKernel;
+export type TriangleCore = TriangleKernel;
 
 // One ray and one primitive packed as the methods read them (module scratch:
 // tracing allocates nothing when given `out`).
@@ -58,42 +58,20 @@ function fillPrim(e: Vec3, d: Vec3, a: Vec3, b: Vec3, c: Vec3): void {
   PRIM[8] = c.z;
 }
 
-/** The float64 implementation of each sphere method. */
-export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = {
-  textbook: sphereTextbook,
-  stable: sphereStable,
-  robust: sphereRobust,
-  exact: sphereExact,
-};
+/** The float64 implementation of each sphere method (registry.ts has every precision). */
+export const SPHERE_CORES: Partial<Record<SphereMethod, SphereCore>> = Object.fromEntries(
+  Object.entries(SPHERE_REGISTRY).map(([m, info]) => [m, info.kernels.float64]),
+);
 
 /** The float64 implementation of each triangle method. */
-export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = {
-  cramer: triangleCramer,
-  'moller-trumbore': triangleMollerTrumbore,
-  watertight: triangleWatertight,
-  robust: triangleRobust,
-  exact: triangleExact,
-};
+export const TRIANGLE_CORES: Partial<Record<TriangleMethod, TriangleCore>> = Object.fromEntries(
+  Object.entries(TRIANGLE_REGISTRY).map(([m, info]) => [m, info.kernels.float64]),
+);
 
-/** The float32 implementations (exact and robust have none: their point is exactness). */
-export const SPHERE_CORES_32: Partial<Record<SphereMethod, SphereCore>> = {
-  textbook: sphereTextbook32,
-  stable: sphereStable32,
-};
-export const TRIANGLE_CORES_32: Partial<Record<TriangleMethod, TriangleCore>> = {
-  cramer: triangleCramer32,
-  'moller-trumbore': triangleMollerTrumbore32,
-  watertight: triangleWatertight32,
-};
-
-export const SPHERE_METHODS: readonly SphereMethod[] = ['textbook', 'stable', 'robust', 'exact'];
-export const TRIANGLE_METHODS: readonly TriangleMethod[] = [
-  'cramer',
-  'moller-trumbore',
-  'watertight',
-  'robust',
-  'exact',
-];
+/** Every sphere method, in the registry's order. */
+export const SPHERE_METHODS: readonly SphereMethod[] = methodsOf('sphere');
+/** Every triangle method, in the registry's order. */
+export const TRIANGLE_METHODS: readonly TriangleMethod[] = methodsOf('triangle');
 
 const nanVec = (): Vec3 => ({ x: NaN, y: NaN, z: NaN });
 
@@ -156,7 +134,7 @@ export function createTriangleTrace(): TriangleTrace {
 
 const range = [0, 0];
 
-function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precision, invalid: string | undefined) {
+function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precision) {
   out.method = method;
   out.precision = precision;
   out.A = out.B = out.C = out.discriminant = out.t0 = out.t1 = out.perpDistance = out.t = NaN;
@@ -165,15 +143,9 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
   out.originInside = false;
   out.point.x = out.point.y = out.point.z = NaN;
   out.normal.x = out.normal.y = out.normal.z = NaN;
-  out.invalid = invalid;
+  out.invalid = undefined;
   out.decidedBy = undefined;
   return out;
-}
-
-function unavailable(method: string, precision: string, known: readonly string[]): string | undefined {
-  if (!known.includes(method)) return `unknown method '${String(method)}'`;
-  if (precision !== 'float64' && precision !== 'float32') return `unknown precision '${String(precision)}'`;
-  return undefined;
 }
 
 /**
@@ -182,16 +154,13 @@ function unavailable(method: string, precision: string, known: readonly string[]
  * never hits. d need not be unit length.
  */
 export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {}, out?: SphereTrace): SphereTrace {
-  const method = options.method ?? 'stable';
-  const precision = options.precision ?? 'float64';
-  const trace = out ?? createSphereTrace();
+  const method = options.method ?? DEFAULT_SPHERE_METHOD;
+  const precision = options.precision ?? DEFAULT_PRECISION;
+  // An unknown method or precision, or robust/exact in float32: a RangeError.
+  const core = kernelOf('sphere', method, precision, false);
+  const scaleFree = infoOf('sphere', method)!.exactVerdicts;
+  const trace = resetSphere(out ?? createSphereTrace(), method, precision);
   const f32 = precision === 'float32';
-  const core = (f32 ? SPHERE_CORES_32 : SPHERE_CORES)[method];
-  const why =
-    unavailable(method, precision, SPHERE_METHODS) ??
-    (core === undefined ? `method '${method}' has no float32 version` : undefined);
-  resetSphere(trace, method, precision, why);
-  if (why !== undefined || core === undefined) return trace;
   if (!resolveRange(options.tMin, options.tMax, range)) {
     trace.invalid = REASONS[BAD_RANGE];
     return trace;
@@ -200,20 +169,9 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
     d = ray.direction,
     c = sphere.center,
     R = sphere.radius;
-  // exact and robust (which falls back to exact) take any finite nonzero d.
-  let code = sphereInputCode(
-    e.x,
-    e.y,
-    e.z,
-    d.x,
-    d.y,
-    d.z,
-    c.x,
-    c.y,
-    c.z,
-    R,
-    method === 'exact' || method === 'robust' || f32,
-  );
+  // Methods with exact verdicts (robust falls back to exact) take any finite
+  // nonzero d; float32 checks d·d in its own range below.
+  let code = sphereInputCode(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, scaleFree || f32);
   RAY[0] = e.x;
   RAY[1] = e.y;
   RAY[2] = e.z;
@@ -247,7 +205,7 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
   return trace;
 }
 
-function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Precision, invalid: string | undefined) {
+function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Precision) {
   out.method = method;
   out.precision = precision;
   out.t = out.beta = out.gamma = out.alpha = out.tPlane = out.det = NaN;
@@ -255,7 +213,7 @@ function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Pr
   out.hit = out.frontFace = out.culled = false;
   out.point.x = out.point.y = out.point.z = NaN;
   out.normal.x = out.normal.y = out.normal.z = NaN;
-  out.invalid = invalid;
+  out.invalid = undefined;
   out.decidedBy = undefined;
   return out;
 }
@@ -271,16 +229,12 @@ export function traceTriangle(
   options: TriangleOptions = {},
   out?: TriangleTrace,
 ): TriangleTrace {
-  const method = options.method ?? 'watertight';
-  const precision = options.precision ?? 'float64';
-  const trace = out ?? createTriangleTrace();
+  const method = options.method ?? DEFAULT_TRIANGLE_METHOD;
+  const precision = options.precision ?? DEFAULT_PRECISION;
+  const core = kernelOf('triangle', method, precision, false);
+  const exact = infoOf('triangle', method)!.exactVerdicts;
+  const trace = resetTriangle(out ?? createTriangleTrace(), method, precision);
   const f32 = precision === 'float32';
-  const core = (f32 ? TRIANGLE_CORES_32 : TRIANGLE_CORES)[method];
-  const why =
-    unavailable(method, precision, TRIANGLE_METHODS) ??
-    (core === undefined ? `method '${method}' has no float32 version` : undefined);
-  resetTriangle(trace, method, precision, why);
-  if (why !== undefined || core === undefined) return trace;
   if (!resolveRange(options.tMin, options.tMax, range)) {
     trace.invalid = REASONS[BAD_RANGE];
     return trace;
@@ -290,8 +244,7 @@ export function traceTriangle(
     a = triangle.a,
     b = triangle.b,
     c = triangle.c;
-  // exact and robust (whose verdicts are exact's) reject only exactly degenerate triangles.
-  const exact = method === 'exact' || method === 'robust';
+  // Methods with exact verdicts reject only exactly degenerate triangles.
   let code = triangleInputCode(
     e.x,
     e.y,
@@ -333,7 +286,9 @@ export function traceTriangle(
   const nx = e1y * e2z - e1z * e2y,
     ny = e1z * e2x - e1x * e2z,
     nz = e1x * e2y - e1y * e2x;
-  const nl = Math.hypot(nx, ny, nz);
+  // √ of the sum of squares, not Math.hypot: engines differ in hypot's last
+  // bit, and IEEE +, ×, √ give every engine the same normal.
+  const nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
   trace.normal.x = nx / nl;
   trace.normal.y = ny / nl;
   trace.normal.z = nz / nl;

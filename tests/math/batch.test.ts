@@ -2,17 +2,30 @@
 // give (same functions, same input checks), count hits, and honour options.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { intersectSpheres, intersectTriangles, traceSphere, traceTriangle } from '../../src/math';
+import {
+  batchCombinations,
+  intersectSpheres,
+  intersectTriangles,
+  traceSphere,
+  traceTriangle,
+  type SphereBatchOptions,
+  type TriangleBatchOptions,
+} from '../../src/math';
 
 const coord = fc.double({ min: -8, max: 8, noNaN: true });
 const N = 400;
 
-describe.each([
-  ['textbook', 'float64'],
-  ['stable', 'float64'],
-  ['textbook', 'float32'],
-  ['stable', 'float32'],
-] as const)('intersectSpheres (%s, %s)', (method, precision) => {
+// Every method × precision the registry gives a batch kernel.
+const sphereBatch = batchCombinations('sphere').map((c) => [c.method, c.precision] as const);
+const triangleBatch = batchCombinations('triangle').map((c) => [c.method, c.precision] as const);
+
+test('every method with a batch kernel is here, float32 where it exists', () => {
+  expect(sphereBatch.length).toBe(5);
+  expect(triangleBatch.length).toBe(7);
+});
+
+describe.each(sphereBatch)('intersectSpheres (%s, %s)', (m, precision) => {
+  const method = m as SphereBatchOptions['method'];
   test('matches traceSphere exactly, ray by ray', () => {
     fc.assert(
       fc.property(
@@ -49,15 +62,8 @@ describe.each([
   });
 });
 
-describe.each([
-  ['cramer', 'float64'],
-  ['moller-trumbore', 'float64'],
-  ['watertight', 'float64'],
-  ['robust', 'float64'],
-  ['cramer', 'float32'],
-  ['moller-trumbore', 'float32'],
-  ['watertight', 'float32'],
-] as const)('intersectTriangles (%s, %s)', (method, precision) => {
+describe.each(triangleBatch)('intersectTriangles (%s, %s)', (m, precision) => {
+  const method = m as TriangleBatchOptions['method'];
   test.each([false, true])('matches traceTriangle exactly (cull %s)', (cullBackfaces) => {
     fc.assert(
       fc.property(fc.array(coord, { minLength: 15 * N, maxLength: 15 * N }), (xs) => {

@@ -1,18 +1,23 @@
-// Bad input for every method: no throw, hit false, `invalid` says why, and the
-// batch kernels miss on the same inputs.
+// Bad input for every method and precision (the registry's): no throw, hit
+// false, `invalid` says why, and the batch kernels miss on the same inputs.
+// Bad options (an unknown method or precision, or a combination that does
+// not exist) are programming errors: a RangeError naming the choices.
 import { describe, expect, test } from 'vitest';
 import {
+  batchCombinations,
   intersectSpheres,
   intersectTriangles,
+  methodsOf,
+  precisionsOf,
   traceSphere,
   traceTriangle,
-  type Precision,
-  type SphereMethod,
-  type TriangleMethod,
+  type SphereBatchOptions,
+  type TriangleBatchOptions,
 } from '../../src/math';
 
-const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'robust', 'exact'];
-const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
+/** Every method × precision that exists, for traces. */
+const sphereVariants = methodsOf('sphere').flatMap((m) => precisionsOf('sphere', m).map((p) => [m, p] as const));
+const triangleVariants = methodsOf('triangle').flatMap((m) => precisionsOf('triangle', m).map((p) => [m, p] as const));
 const bad = [NaN, Infinity, -Infinity];
 
 // A valid ray–sphere pair that hits: ox..dz, cx, cy, cz, r.
@@ -45,10 +50,22 @@ const sphereOther = [
   { name: 'zero radius', x: [0, 0, 5, 0, 0, -1, 0, 0, 0, 0], why: /positive/ },
 ];
 
-describe.each(sphereMethods)('sphere, invalid input (%s)', (method) => {
+test("the variants are the registry's: every method, float32 only where it exists", () => {
+  expect(sphereVariants.map((v) => v.join(' '))).toEqual([
+    'textbook float64',
+    'textbook float32',
+    'stable float64',
+    'stable float32',
+    'robust float64',
+    'exact float64',
+  ]);
+  expect(triangleVariants).toHaveLength(8);
+});
+
+describe.each(sphereVariants)('sphere, invalid input (%s, %s)', (method, precision) => {
   test.each([...sphereNonFinite, ...sphereOther])('$name', ({ x, why }) => {
     const { ray, sphere } = sphereFrom(x);
-    const tr = traceSphere(ray, sphere, { method });
+    const tr = traceSphere(ray, sphere, { method, precision });
     expect(tr.hit).toBe(false);
     expect(tr.t).toBeNaN();
     expect(tr.invalid).toMatch(why);
@@ -83,10 +100,10 @@ const triOther = [
   { name: 'all three equal', x: [0.25, 0.25, 2, 0, 0, -1, 1, 1, 1, 1, 1, 1, 1, 1, 1], why: /degenerate/ },
 ];
 
-describe.each(triangleMethods)('triangle, invalid input (%s)', (method) => {
+describe.each(triangleVariants)('triangle, invalid input (%s, %s)', (method, precision) => {
   test.each([...triNonFinite, ...triOther])('$name', ({ x, why }) => {
     const { ray, tri } = triFrom(x);
-    const tr = traceTriangle(ray, tri, { method });
+    const tr = traceTriangle(ray, tri, { method, precision });
     expect(tr.hit).toBe(false);
     expect(tr.t).toBeNaN();
     expect(tr.invalid).toMatch(why);
@@ -104,44 +121,125 @@ test('bad t ranges are invalid', () => {
     expect(traceSphere(ray, sphere, { tMin, tMax }).invalid).toMatch(/tMin/);
 });
 
-test('unknown methods and not-yet-available ones are reported, not thrown', () => {
+const unitTri = { a: { x: 0, y: 0, z: 0 }, b: { x: 1, y: 0, z: 0 }, c: { x: 0, y: 1, z: 0 } };
+
+test('an unknown method or precision, or a combination that does not exist, throws a RangeError naming the choices', () => {
   const { ray, sphere } = sphereFrom(goodSphere);
-  expect(traceSphere(ray, sphere, { method: 'magic' as SphereMethod }).invalid).toMatch(/unknown method/);
-  expect(traceSphere(ray, sphere, { method: 'robust', precision: 'float32' }).invalid).toMatch(/no float32 version/);
-  expect(
-    traceTriangle(
-      { origin: ray.origin, direction: ray.direction },
-      { a: { x: 0, y: 0, z: 0 }, b: { x: 1, y: 0, z: 0 }, c: { x: 0, y: 1, z: 0 } },
-      { method: 'robust', precision: 'float32' },
-    ).invalid,
-  ).toMatch(/no float32 version/);
-  expect(traceSphere(ray, sphere, { method: 'exact', precision: 'float32' }).invalid).toMatch(/no float32 version/);
-  expect(traceSphere(ray, sphere, { precision: 'float64x' as Precision }).invalid).toMatch(/unknown precision/);
-  // beyond float32's range: valid as doubles, invalid once rounded to float32
+  const sm = (o: object) => () => traceSphere(ray, sphere, o);
+  const tm = (o: object) => () => traceTriangle(ray, unitTri, o);
+  expect(sm({ method: 'magic' })).toThrow(RangeError);
+  expect(sm({ method: 'magic' })).toThrow(/unknown sphere method 'magic' \(one of textbook, stable, robust, exact\)/);
+  expect(sm({ precision: 'float64x' })).toThrow(/unknown precision 'float64x' \(one of float64, float32\)/);
+  expect(sm({ method: 'robust', precision: 'float32' })).toThrow(
+    /'robust' has no float32 version \(it exists in float64\)/,
+  );
+  expect(sm({ method: 'exact', precision: 'float32' })).toThrow(RangeError);
+  expect(tm({ method: 'robust', precision: 'float32' })).toThrow(/'robust' has no float32 version/);
+  expect(tm({ method: 'mollertrumbore' })).toThrow(
+    /unknown triangle method 'mollertrumbore' \(one of cramer, moller-trumbore, watertight, robust, exact\)/,
+  );
+  // a prototype key is not a method
+  expect(sm({ method: 'toString' })).toThrow(/unknown sphere method/);
+  const rays = new Float64Array(goodSphere.slice(0, 6)),
+    spheres = new Float64Array(goodSphere.slice(6)),
+    tris = new Float64Array(goodTri.slice(6)),
+    out = new Float64Array(1);
+  const bs = (o: object) => () => intersectSpheres(rays, spheres, out, o as SphereBatchOptions);
+  const bt = (o: object) => () => intersectTriangles(rays, tris, out, o as TriangleBatchOptions);
+  expect(bs({ method: 'stabel' })).toThrow(/unknown sphere method 'stabel' \(one of textbook, stable, robust\)/);
+  expect(bs({ method: 'exact' })).toThrow(/no batch kernel: 'exact'/);
+  expect(bs({ precision: 'float16' })).toThrow(/unknown precision 'float16'/);
+  expect(bs({ method: 'robust', precision: 'float32' })).toThrow(/no float32 version/);
+  expect(bt({ method: 'robust', precision: 'float32' })).toThrow(/no float32 version/);
+  expect(bt({ method: 'exact' })).toThrow(RangeError);
+  expect(bt({ method: 'cramer ' })).toThrow(/unknown triangle method/);
+  // the same batch call with a real method hits
+  expect(bs({ method: 'stable' })()).toBe(1);
+});
+
+test("beyond float32's range: valid as doubles, invalid once rounded to float32", () => {
   const huge = sphereFrom([0, 0, 1e39, 0, 0, -1, 0, 0, 0, 1]);
   expect(traceSphere(huge.ray, huge.sphere, { precision: 'float32' }).invalid).toMatch(/float32 range/);
   expect(traceSphere(huge.ray, huge.sphere).invalid).toBeUndefined();
 });
 
+// Inputs valid as doubles that float32 cannot hold: a coordinate beyond
+// 3.4e38, d·d underflowing to 0 in float32 (|d| = 1e-25), a radius that
+// rounds to 0.
+const sphere32 = [
+  { name: 'centre beyond float32', x: [0, 0, 5, 0, 0, -1, 0, 0, 1e39, 1], why: /float32 range/ },
+  { name: 'd·d underflows', x: [0, 0, 5, 0, 0, -1e-25, 0, 0, 0, 1], why: /float32 range/ },
+  { name: 'radius rounds to 0', x: [0, 0, 5, 0, 0, -1, 0, 0, 0, 1e-50], why: /positive/ },
+];
+const tri32 = [
+  { name: 'vertex beyond float32', x: [0.25, 0.25, 2, 0, 0, -1, 0, 0, -1e39, 1, 0, 0, 0, 1, 0], why: /float32 range/ },
+  { name: 'direction rounds to 0', x: [0.25, 0.25, 2, 0, 0, -1e-50, 0, 0, 0, 1, 0, 0, 0, 1, 0], why: /zero vector/ },
+  {
+    name: 'degenerate once rounded',
+    // (b − a) × (c − a) = (0, 0, 1e-50): nonzero in doubles, 0 in float32
+    x: [0.25, 0.25, 2, 0, 0, -1, 0, 0, 0, 1e-25, 0, 0, 0, 1e-25, 0],
+    why: /degenerate/,
+  },
+];
+
+describe.each(sphereVariants.filter(([, p]) => p === 'float32'))('float32-only invalid input (%s)', (method) => {
+  test.each(sphere32)('$name', ({ x, why }) => {
+    const { ray, sphere } = sphereFrom(x);
+    expect(traceSphere(ray, sphere, { method }).invalid).toBeUndefined();
+    const tr = traceSphere(ray, sphere, { method, precision: 'float32' });
+    expect(tr.hit).toBe(false);
+    expect(tr.invalid).toMatch(why);
+  });
+});
+
+describe.each(triangleVariants.filter(([, p]) => p === 'float32'))('float32-only invalid input (%s)', (method) => {
+  test.each(tri32)('$name', ({ x, why }) => {
+    const { ray, tri } = triFrom(x);
+    const tr = traceTriangle(ray, tri, { method, precision: 'float32' });
+    expect(tr.hit).toBe(false);
+    expect(tr.invalid).toMatch(why);
+  });
+});
+
 describe('batch kernels miss on every invalid input', () => {
-  test.each(['textbook', 'stable', 'robust'] as const)('spheres (%s)', (method) => {
-    const all = [
-      ...sphereNonFinite,
-      ...sphereOther,
-      ...(method === 'robust' ? [] : [{ x: [0, 0, 5, 0, 0, -1e-200, 0, 0, 0, 1] }]),
-    ];
-    const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
-    const spheres = new Float64Array(all.flatMap(({ x }) => x.slice(6)));
-    const out = new Float64Array(all.length);
-    expect(intersectSpheres(rays, spheres, out, { method })).toBe(0);
-    expect([...out].every((t) => t === Infinity)).toBe(true);
-  });
-  test.each(['cramer', 'moller-trumbore', 'watertight', 'robust'] as const)('triangles (%s)', (method) => {
-    const all = [...triNonFinite, ...triOther];
-    const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
-    const tris = new Float64Array(all.flatMap(({ x }) => x.slice(6)));
-    const out = new Float64Array(all.length);
-    expect(intersectTriangles(rays, tris, out, { method })).toBe(0);
-    expect([...out].every((t) => t === Infinity)).toBe(true);
-  });
+  test.each(batchCombinations('sphere').map((c) => [c.method, c.precision] as const))(
+    'spheres (%s, %s)',
+    (method, precision) => {
+      const all = [
+        ...sphereNonFinite,
+        ...sphereOther,
+        ...(method === 'robust' ? [] : [{ x: [0, 0, 5, 0, 0, -1e-200, 0, 0, 0, 1] }]),
+        ...(precision === 'float32' ? sphere32 : []),
+      ];
+      const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
+      const spheres = new Float64Array(all.flatMap(({ x }) => x.slice(6)));
+      const out = new Float64Array(all.length);
+      const opts = { method, precision } as SphereBatchOptions;
+      expect(intersectSpheres(rays, spheres, out, opts)).toBe(0);
+      expect([...out].every((t) => t === Infinity)).toBe(true);
+      // each one alone, and beside the valid pair (which hits)
+      for (const { x } of all) {
+        const r2 = new Float64Array([...x.slice(0, 6), ...goodSphere.slice(0, 6)]),
+          s2 = new Float64Array([...x.slice(6), ...goodSphere.slice(6)]),
+          o2 = new Float64Array(2);
+        expect(intersectSpheres(r2, s2, o2, opts), `${x}`).toBe(1);
+        expect(o2[0]).toBe(Infinity);
+        expect(o2[1]).toBe(4);
+      }
+    },
+  );
+  test.each(batchCombinations('triangle').map((c) => [c.method, c.precision] as const))(
+    'triangles (%s, %s)',
+    (method, precision) => {
+      const all = [...triNonFinite, ...triOther, ...(precision === 'float32' ? tri32 : [])];
+      const rays = new Float64Array(all.flatMap(({ x }) => x.slice(0, 6)));
+      const tris = new Float64Array(all.flatMap(({ x }) => x.slice(6)));
+      const out = new Float64Array(all.length);
+      for (const cullBackfaces of [false, true]) {
+        const opts = { method, precision, cullBackfaces } as TriangleBatchOptions;
+        expect(intersectTriangles(rays, tris, out, opts)).toBe(0);
+        expect([...out].every((t) => t === Infinity)).toBe(true);
+      }
+    },
+  );
 });

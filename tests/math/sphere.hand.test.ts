@@ -1,7 +1,7 @@
 // Hand-worked ray–sphere cases: every intermediate asserted, inputs exact in
 // binary, the arithmetic in the comment. Every method must give these numbers.
 import { describe, expect, test } from 'vitest';
-import { traceSphere, type Precision, type SphereMethod } from '../../src/math';
+import { methodsOf, precisionsOf, traceSphere, type Precision, type SphereMethod } from '../../src/math';
 import { ray, show, sphere, v } from './helpers';
 
 interface Case {
@@ -323,14 +323,11 @@ const cases: Case[] = [
 ];
 
 // Every input and intermediate here is exact in float32 too, so float32 must agree.
-const methods: [SphereMethod, Precision][] = [
-  ['textbook', 'float64'],
-  ['stable', 'float64'],
-  ['robust', 'float64'],
-  ['exact', 'float64'],
-  ['textbook', 'float32'],
-  ['stable', 'float32'],
-];
+// Every method in every precision it exists in (the registry's).
+const methods: [SphereMethod, Precision][] = methodsOf('sphere').flatMap((m) =>
+  precisionsOf('sphere', m).map((p): [SphereMethod, Precision] => [m, p]),
+);
+test('every sphere method and precision is worked', () => expect(methods).toHaveLength(6));
 
 describe.each(methods)('sphere, hand-worked, method %s, %s', (method, precision) => {
   test.each(cases)('$name', (k) => {

@@ -13,7 +13,7 @@
 //   `cullBackfaces` has the same meaning (reject when d·((b−a)×(c−a)) > 0).
 // - three.js treats d = 0 as "no intersection"; raylab rejects it as invalid.
 import { describe, expect, test } from 'vitest';
-import { traceSphere, traceTriangle, type SphereMethod, type TriangleMethod } from '../../src/math';
+import { methodsOf, traceSphere, traceTriangle } from '../../src/math';
 import { ray, sphere, tri, v } from './helpers';
 
 const TOL = 0.0001; // three.js's tolerance for these tests
@@ -24,7 +24,8 @@ const two3 = v(2, 2, 2);
 const dist = (p: { x: number; y: number; z: number }, q: { x: number; y: number; z: number }) =>
   Math.hypot(p.x - q.x, p.y - q.y, p.z - q.z);
 
-const sphereMethods: SphereMethod[] = ['textbook', 'stable', 'exact'];
+// Every method (the registry's), in float64: three.js's tolerances are float64's.
+const sphereMethods = methodsOf('sphere');
 
 describe.each(sphereMethods)('three.js Ray.intersectSphere, re-expressed (%s)', (method) => {
   const a0 = ray(zero3, v(0, 0, -1)); // origin at 0, looking down −z
@@ -81,7 +82,7 @@ describe.each(sphereMethods)('three.js Ray.intersectsSphere, re-expressed (%s)',
   });
 });
 
-const triangleMethods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
+const triangleMethods = methodsOf('triangle');
 
 describe.each(triangleMethods)('three.js Ray.intersectTriangle, re-expressed (%s)', (method) => {
   // three.js mutates a, b, c and the direction in sequence; each state is spelt out here.

@@ -8,7 +8,7 @@
 //   β = (j·1)/M = x;  ak − jb = y, jc − al = −2, bl − kc = 0
 //   γ = (i·y)/M = y;  t = −(e·(−2))/M = −2/(−1) = 2.
 import { describe, expect, test } from 'vitest';
-import { traceTriangle, type Precision, type TriangleMethod } from '../../src/math';
+import { methodsOf, precisionsOf, traceTriangle, type Precision, type TriangleMethod } from '../../src/math';
 import { ray, show, tri, v } from './helpers';
 
 type V = [number, number, number];
@@ -210,14 +210,13 @@ const cases: Case[] = [
   },
 ];
 
-const methods: TriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust', 'exact'];
-// Every input and intermediate here is exact in float32 too, so float32 must agree.
-const runs: [TriangleMethod, Precision][] = [
-  ...methods.map((m) => [m, 'float64'] as [TriangleMethod, Precision]),
-  ['cramer', 'float32'],
-  ['moller-trumbore', 'float32'],
-  ['watertight', 'float32'],
-];
+const methods = methodsOf('triangle');
+// Every input and intermediate here is exact in float32 too, so float32 must
+// agree: every method in every precision it exists in (the registry's).
+const runs: [TriangleMethod, Precision][] = methods.flatMap((m) =>
+  precisionsOf('triangle', m).map((p): [TriangleMethod, Precision] => [m, p]),
+);
+test('every triangle method and precision is worked', () => expect(runs).toHaveLength(8));
 
 describe.each(runs)('triangle, hand-worked, method %s, %s', (method, precision) => {
   test.each(cases)('$name', (k) => {

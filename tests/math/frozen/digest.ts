@@ -27,13 +27,13 @@ export interface FrozenFamily {
 }
 
 /** The methods and precisions frozen: the kernels this track rewrites (robust and exact are not). */
-export const FROZEN_SPHERE: [SphereMethod, Precision][] = [
+export const FROZEN_SPHERE: [Exclude<SphereMethod, 'exact'>, Precision][] = [
   ['textbook', 'float64'],
   ['stable', 'float64'],
   ['textbook', 'float32'],
   ['stable', 'float32'],
 ];
-export const FROZEN_TRIANGLE: [TriangleMethod, Precision][] = [
+export const FROZEN_TRIANGLE: [Exclude<TriangleMethod, 'exact'>, Precision][] = [
   ['cramer', 'float64'],
   ['moller-trumbore', 'float64'],
   ['watertight', 'float64'],
