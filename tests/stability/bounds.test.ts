@@ -4,9 +4,8 @@
 // A measured figure above its bound fails; so does a kernel, a family or a
 // figure without a stated bound.
 import { describe, expect, test } from 'vitest';
-import { SPHERE_CORES, TRIANGLE_CORES } from '../../src/math';
 import { basisOf, BOUNDS, boundOf, INF, SPHERE_FAMILY_IDS, TRIANGLE_FAMILY_IDS } from '../../src/math/bounds';
-import { SPHERE_CORES_32, TRIANGLE_CORES_32 } from '../../src/math/trace';
+import { batchCombinations } from '../../src/math/registry';
 import {
   measure,
   ORDINARY_CASES as ORDINARY,
@@ -32,13 +31,11 @@ describe('the table covers what the report measures', () => {
       expect(families.filter((f) => f.kind === kind).map((f) => f.id)).toEqual([...kinds[kind]]);
   });
 
-  test('every kernel (method × precision, exact aside) has one entry, with a bound on every family', () => {
-    const kernels = [
-      ...Object.keys(SPHERE_CORES).map((m) => `sphere ${m} float64`),
-      ...Object.keys(SPHERE_CORES_32).map((m) => `sphere ${m} float32`),
-      ...Object.keys(TRIANGLE_CORES).map((m) => `triangle ${m} float64`),
-      ...Object.keys(TRIANGLE_CORES_32).map((m) => `triangle ${m} float32`),
-    ].filter((k) => !k.includes(' exact '));
+  test('every batch kernel (method × precision) has one entry, with a bound on every family', () => {
+    // every batch kernel of the registry: the benchmark's contestants
+    const kernels = (['sphere', 'triangle'] as const).flatMap((kind) =>
+      batchCombinations(kind).map((c) => `${kind} ${c.method} ${c.precision}`),
+    );
     const entries = BOUNDS.map((b) => `${b.kind} ${b.method} ${b.precision}`);
     expect([...entries].sort()).toEqual([...kernels].sort());
     for (const b of BOUNDS) {
