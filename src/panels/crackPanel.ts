@@ -5,6 +5,7 @@
 
 import { CRACK, FALSE_HIT, type CrackImage } from '../bench/crackImage';
 import { h, setText } from './dom';
+import type { Panel } from './panel';
 
 /** Face colours (Okabe–Ito, red left out: red is a crack). */
 const FACES = [
@@ -30,7 +31,7 @@ function select(name: string, label: string, choices: Choice[], value: string): 
   return s;
 }
 
-export class CrackPanel {
+export class CrackPanel implements Panel {
   readonly el: HTMLElement;
   private readonly canvas: HTMLCanvasElement;
   private readonly status: HTMLElement;
@@ -123,6 +124,9 @@ export class CrackPanel {
       this.status,
     );
   }
+
+  /** Runs on demand (its button), not from the model. */
+  update(): void {}
 
   private async cast(): Promise<void> {
     this.castBtn.disabled = true;

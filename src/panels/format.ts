@@ -2,6 +2,8 @@
 // zeros dropped, −0 as 0, NaN as an em dash; the full value (shortest
 // round-trip form) goes to data-value and the hover title.
 
+import type { RobustTier } from '../math';
+
 export function formatNumber(x: number, digits: number): string {
   if (Number.isNaN(x)) return '—';
   if (x === Infinity) return '∞';
@@ -21,10 +23,8 @@ export function fullValue(x: number): string {
   return Number.isNaN(x) ? 'NaN' : String(x);
 }
 
-type Tier = 'double' | 'double-double' | 'exact';
-
 /** What robust's deciding tier did, in words (robust only). */
-const TIER_TEXT: Record<Tier, string> = {
+const TIER_TEXT: Record<RobustTier, string> = {
   double: 'decided in double, with a certified error bound',
   'double-double': 'a certified Newton step in double-double',
   exact: 'exact arithmetic (the bounds could not decide)',
@@ -41,7 +41,7 @@ const VERDICT_EXACT_HITS = ' — the verdict differs from exact (exact hits)';
 const VERDICT_EXACT_MISSES = ' — the verdict differs from exact (exact misses)';
 
 /** The sphere panel's note after t, for robust: which tier decided. */
-export const SPHERE_TIER_NOTE: Record<Tier, string> = {
+export const SPHERE_TIER_NOTE: Record<RobustTier, string> = {
   double: ` · robust: ${TIER_TEXT.double}`,
   'double-double': ` · robust: ${TIER_TEXT['double-double']}`,
   exact: ` · robust: ${TIER_TEXT.exact}`,
@@ -49,7 +49,7 @@ export const SPHERE_TIER_NOTE: Record<Tier, string> = {
 
 const ROBUST_TRIANGLE = (here: string) =>
   `Method: robust — watertight’s edge signs certified in double, t by a certified compensated step, else exact; here: ${here}. The matrix shows Shirley’s entries; β, γ, α are exact’s, correctly rounded.`;
-const ROBUST_TRIANGLE_NOTE: Record<Tier | 'none', string> = {
+const ROBUST_TRIANGLE_NOTE: Record<RobustTier | 'none', string> = {
   none: ROBUST_TRIANGLE('—'),
   double: ROBUST_TRIANGLE(TIER_TEXT.double),
   'double-double': ROBUST_TRIANGLE(TIER_TEXT['double-double']),
@@ -58,7 +58,7 @@ const ROBUST_TRIANGLE_NOTE: Record<Tier | 'none', string> = {
 const METHOD_NOTE = new Map<string, string>();
 
 /** The triangle panel's method line. */
-export function triangleMethodNote(method: string, tier: Tier | undefined): string {
+export function triangleMethodNote(method: string, tier: RobustTier | undefined): string {
   if (method === 'robust') return ROBUST_TRIANGLE_NOTE[tier ?? 'none'];
   let note = METHOD_NOTE.get(method);
   if (note === undefined) {

@@ -25,7 +25,7 @@ export class NumberSlot {
     setText(this.el, formatNumber(x, digits));
     const full = fullValue(x);
     setAttr(this.el, 'data-value', full);
-    // The hover title is filled in from data-value when the pointer arrives (main.ts).
+    // The hover title is filled in from data-value when the pointer arrives (showFullValues).
   }
 }
 
@@ -54,4 +54,17 @@ export class VectorSlot {
     this.parts[1].set(v.y, digits);
     this.parts[2].set(v.z, digits);
   }
+}
+
+/**
+ * Every number's full value on hover or focus: the title is set when the
+ * pointer arrives, so a drag does not rewrite dozens of attributes per frame.
+ */
+export function showFullValues(root: Document): void {
+  const fill = (ev: Event) => {
+    const el = (ev.target as Element | null)?.closest?.('[data-value]');
+    if (el) el.setAttribute('title', el.getAttribute('data-value') ?? '');
+  };
+  root.addEventListener('pointerover', fill);
+  root.addEventListener('focusin', fill);
 }

@@ -17,9 +17,10 @@ export class QuadraticPlot {
   private A = 0;
   private B = 0;
   private C = 0;
-  /** Foreground and axis colours (set when the theme changes). */
-  fg = '#222';
-  muted = '#888';
+  /** Foreground and axis colours, read from the page's CSS when its theme changes. */
+  private fg = '#222';
+  private muted = '#888';
+  private theme: string | undefined = '';
 
   constructor() {
     this.canvas = h('canvas', {
@@ -49,9 +50,20 @@ export class QuadraticPlot {
     g.fill();
   }
 
+  /** The theme's colours, read once per theme change (reading computed style costs a style pass). */
+  private colors(): void {
+    const theme = document.documentElement.dataset.theme;
+    if (theme === this.theme) return;
+    this.theme = theme;
+    const cs = getComputedStyle(document.documentElement);
+    this.fg = cs.getPropertyValue('--fg').trim() || '#222';
+    this.muted = cs.getPropertyValue('--muted').trim() || '#888';
+  }
+
   draw(A: number, B: number, C: number, t0: number, t1: number): void {
     const g = this.ctx;
     if (!g) return;
+    this.colors();
     g.setTransform(2, 0, 0, 2, 0, 0);
     g.clearRect(0, 0, W, H);
     if (!(Number.isFinite(A) && Number.isFinite(B) && Number.isFinite(C) && A > 0)) return;

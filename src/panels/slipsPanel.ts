@@ -1,13 +1,13 @@
 // "Common slips": each classic mistake, what it computes for the current ray,
 // and the right value beside it. The numbers come from math/slips.ts.
 
-import type { Slips, SphereTrace, TriangleTrace } from '../math';
-import type { AppState } from '../state/state';
+import type { Model } from '../state/model';
 import { h, setText } from './dom';
 import { NumberSlot, VectorSlot } from './number';
+import type { Panel } from './panel';
 import { tex } from './tex';
 
-export class SlipsPanel {
+export class SlipsPanel implements Panel {
   readonly el: HTMLElement;
   private readonly n: Record<string, NumberSlot> = {};
   private readonly v: Record<string, VectorSlot> = {};
@@ -82,8 +82,11 @@ export class SlipsPanel {
     );
   }
 
-  update(state: AppState, slips: Slips, sphere: SphereTrace, cramer: TriangleTrace): void {
-    const dg = state.digits;
+  update(model: Model): void {
+    const { slips } = model;
+    const sphere = model.sphere.trace,
+      cramer = model.triangle.cramer;
+    const dg = model.state.digits;
     this.v.slipNormal.set(slips.inwardNormal, dg);
     this.v.rightNormal.set(sphere.normal, dg);
     this.n.slipRootArg.set(slips.rootArgWithoutR2, dg);

@@ -5,8 +5,9 @@
 
 import { figure, worstBary, worstUlps, wrongOf, type Entry } from '../bench/summary';
 import { h, setText } from './dom';
+import type { Panel } from './panel';
 
-export class SpeedPanel {
+export class SpeedPanel implements Panel {
   readonly el: HTMLElement;
   private readonly status: HTMLElement;
   private readonly bar: HTMLProgressElement;
@@ -35,6 +36,9 @@ export class SpeedPanel {
       this.result,
     );
   }
+
+  /** Runs on demand (its button), not from the model. */
+  update(): void {}
 
   private async run(): Promise<void> {
     this.runBtn.disabled = true;

@@ -1,60 +1,31 @@
 // The ray–sphere derivation: each step typeset once, with its live numbers.
-// The case (miss / tangent / two hits / origin inside / sphere behind) is
-// named in words and the active step highlighted. Shows what traceSphere
-// returned; computes no geometry.
+// The case (miss / tangent / two hits / origin inside / sphere behind, named
+// by the model) is shown in words and the active step highlighted. Shows what
+// the model holds; computes no geometry.
 
-import type { SphereTrace } from '../math';
-import { ulpDistance, ulpDistance32 } from '../math';
-import type { AppState } from '../state/state';
-import { visibleRows } from '../state/steps';
+import type { Model } from '../state/model';
 import { h, setAttr, setText, toggleClass } from './dom';
 import { SPHERE_TIER_NOTE, verdictNote } from './format';
 import { NumberSlot, VectorSlot } from './number';
+import { StepRows, type Panel } from './panel';
 import { QuadraticPlot } from './plot';
 import { tex } from './tex';
-
-export type SphereCase = 'invalid' | 'miss' | 'tangent' | 'two-hits' | 'inside' | 'behind' | 'out-of-range';
-
-/** The case in words, from the trace. */
-// The case texts, made once (sphereCase runs several times a frame).
-const SPHERE_CASES = {
-  miss: { id: 'miss', text: 'Miss: B² − 4AC < 0, so there is no real root.' },
-  tangent: { id: 'tangent', text: 'Tangent: B² − 4AC = 0, one double root — the ray grazes the sphere.' },
-  tangentBehind: { id: 'behind', text: 'Tangent, but behind the origin (t < 0).' },
-  inside: { id: 'inside', text: 'Origin inside (C < 0): t₀ < 0 < t₁, so the hit is the exit point t₁.' },
-  twoHits: { id: 'two-hits', text: 'Two hits: the ray enters at t₀ and leaves at t₁.' },
-  behind: { id: 'behind', text: 'Sphere behind: both roots are negative.' },
-  outOfRange: { id: 'out-of-range', text: 'Both roots lie outside [tMin, tMax].' },
-} as const satisfies Record<string, { id: SphereCase; text: string }>;
-
-export function sphereCase(t: SphereTrace): { id: SphereCase; text: string } {
-  if (t.invalid !== undefined) return { id: 'invalid', text: `Invalid input: ${t.invalid}.` };
-  if (!(t.discriminant >= 0)) return SPHERE_CASES.miss;
-  if (t.discriminant === 0) return t.hit ? SPHERE_CASES.tangent : SPHERE_CASES.tangentBehind;
-  if (t.hit && t.originInside) return SPHERE_CASES.inside;
-  if (t.hit) return SPHERE_CASES.twoHits;
-  if (t.t1 < 0) return SPHERE_CASES.behind;
-  return SPHERE_CASES.outOfRange;
-}
-
-interface Row {
-  el: HTMLElement;
-}
 
 function row(step: string, ...children: (Node | string)[]): HTMLElement {
   return h('div', { class: 'row', 'data-step': step }, ...children);
 }
 
-export class SpherePanel {
+export class SpherePanel implements Panel {
   readonly el: HTMLElement;
+  private readonly steps: StepRows;
   private readonly caseEl: HTMLElement;
   private readonly s: Record<string, NumberSlot> = {};
   private readonly v: Record<string, VectorSlot> = {};
-  private readonly rows: Record<string, Row> = {};
+  private readonly rows: Record<string, HTMLElement> = {};
   private readonly stableRow: HTMLElement;
   private readonly errNote: HTMLElement;
   private readonly tierNote: HTMLElement;
-  readonly plot: QuadraticPlot;
+  private readonly plot: QuadraticPlot;
 
   constructor() {
     const n = (q: string) => (this.s[q] = new NumberSlot(q)).el;
@@ -109,7 +80,7 @@ export class SpherePanel {
       ['point', row('point', tex('p = e + t\\,d'), eq(), vec('point'))],
       ['normal', row('normal', tex('n = \\dfrac{p - c}{R}'), eq(), vec('normal'))],
     );
-    for (const [k, el] of rows) this.rows[k] = { el };
+    for (const [k, el] of rows) this.rows[k] = el;
     this.el = h(
       'section',
       { class: 'panel', 'data-panel': 'sphere', 'aria-labelledby': 'sphere-title' },
@@ -123,16 +94,17 @@ export class SpherePanel {
         h('figcaption', {}, 'f(t) = At² + Bt + C; the roots are where it crosses 0; t ≥ 0 shaded.'),
       ),
     );
+    this.steps = new StepRows(this.el, 'sphere');
   }
 
   /** Step mode: only the rows revealed by step n (0 shows all). */
   applyStep(n: number): void {
-    const rows = visibleRows('sphere', n);
-    for (const el of this.el.querySelectorAll('[data-step]'))
-      toggleClass(el, 'step-hidden', rows !== null && !rows.has(el.getAttribute('data-step')!));
+    this.steps.apply(n);
   }
 
-  update(state: AppState, t: SphereTrace, exact: SphereTrace): void {
+  update(model: Model): void {
+    const state = model.state;
+    const { trace: t, exact } = model.sphere;
     const dg = state.digits;
     const s = this.s;
     this.v.e.set(state.e, dg);
@@ -147,8 +119,7 @@ export class SpherePanel {
     s.t0.set(t.t0, dg);
     s.t1.set(t.t1, dg);
     s.t.set(t.t, dg);
-    const ulps = t.hit && exact.hit ? (t.precision === 'float32' ? ulpDistance32 : ulpDistance)(t.t, exact.t) : NaN;
-    s.tErrorUlps.set(ulps, 3);
+    s.tErrorUlps.set(model.sphere.errorUlps, 3);
     setText(this.errNote, verdictNote(t.hit, exact.hit));
     setText(this.tierNote, t.decidedBy ? SPHERE_TIER_NOTE[t.decidedBy] : '');
     setAttr(this.tierNote, 'data-decided-by', t.decidedBy ?? '');
@@ -156,19 +127,19 @@ export class SpherePanel {
     this.v.normal.set(t.normal, dg);
     toggleClass(this.stableRow, 'hidden', t.method === 'textbook');
 
-    const c = sphereCase(t);
+    const c = model.sphere.case;
     setText(this.caseEl, c.text);
-    this.caseEl.setAttribute('data-case', c.id);
+    setAttr(this.caseEl, 'data-case', c.id);
     const r = this.rows;
     const miss = c.id === 'miss' || c.id === 'invalid';
-    toggleClass(r.disc.el, 'active', true);
-    toggleClass(r.disc.el, 'fail', miss);
-    toggleClass(r.roots.el, 'dim', miss);
-    toggleClass(r.t.el, 'active', t.hit);
-    toggleClass(r.t.el, 'dim', !t.hit);
-    toggleClass(r.point.el, 'dim', !t.hit);
-    toggleClass(r.normal.el, 'dim', !t.hit);
-    toggleClass(r.C.el, 'active', t.originInside);
+    toggleClass(r.disc, 'active', true);
+    toggleClass(r.disc, 'fail', miss);
+    toggleClass(r.roots, 'dim', miss);
+    toggleClass(r.t, 'active', t.hit);
+    toggleClass(r.t, 'dim', !t.hit);
+    toggleClass(r.point, 'dim', !t.hit);
+    toggleClass(r.normal, 'dim', !t.hit);
+    toggleClass(r.C, 'active', t.originInside);
     this.plot.draw(t.A, t.B, t.C, t.t0, t.t1);
   }
 }

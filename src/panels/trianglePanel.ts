@@ -1,55 +1,39 @@
 // The ray–triangle derivation: the barycentric form, the 3×3 system with
 // Shirley's entries a..l as a live matrix, Cramer's rule, and the inside test
-// with each condition marked passed or failed. The matrix shows the cramer
-// trace (Shirley's entries); β, γ, α, t come from the chosen method.
+// with each condition marked passed or failed (the model evaluates them). The
+// matrix shows the cramer trace (Shirley's entries); β, γ, α, t come from the
+// chosen method.
 
-import type { TriangleTrace } from '../math';
-import { ulpDistance, ulpDistance32 } from '../math';
-import type { AppState } from '../state/state';
-import { visibleRows } from '../state/steps';
+import type { Check, Model } from '../state/model';
 import { h, setAttr, setText, toggleClass } from './dom';
 import { triangleMethodNote, verdictNote } from './format';
 import { NumberSlot } from './number';
+import { StepRows, type Panel } from './panel';
 import { tex } from './tex';
 
-export type TriangleCase = 'invalid' | 'parallel' | 'inside' | 'outside' | 'culled' | 'behind';
-
-/** The case in words, from the trace. */
-// The case texts, made once (triangleCase runs several times a frame).
-const TRIANGLE_CASES = {
-  parallel: {
-    id: 'parallel',
-    text: 'Parallel: the determinant is 0 — the ray never crosses the plane (a miss, not a division by zero).',
-  },
-  front: { id: 'inside', text: 'Inside: β ≥ 0, γ ≥ 0, β + γ ≤ 1 — a hit on the front face.' },
-  back: { id: 'inside', text: 'Inside: β ≥ 0, γ ≥ 0, β + γ ≤ 1 — a hit on the back face.' },
-  culled: { id: 'culled', text: 'Back face culled: d·n > 0 and back faces are rejected.' },
-  behind: { id: 'behind', text: 'The line crosses the triangle, but outside [tMin, tMax] (behind the origin).' },
-  outside: { id: 'outside', text: 'Outside: the plane is hit, but a barycentric condition fails.' },
-} as const satisfies Record<string, { id: TriangleCase; text: string }>;
-
-export function triangleCase(t: TriangleTrace): { id: TriangleCase; text: string } {
-  if (t.invalid !== undefined) return { id: 'invalid', text: `Invalid input: ${t.invalid}.` };
-  if (!Number.isFinite(t.tPlane)) return TRIANGLE_CASES.parallel;
-  if (t.hit) return t.frontFace ? TRIANGLE_CASES.front : TRIANGLE_CASES.back;
-  if (t.culled) return TRIANGLE_CASES.culled;
-  const inside = t.beta >= 0 && t.gamma >= 0 && t.beta + t.gamma <= 1;
-  return inside ? TRIANGLE_CASES.behind : TRIANGLE_CASES.outside;
-}
-
 const ENTRIES = ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const;
+/** The inside test's conditions, in the order they are listed. */
+const CHECKS = [
+  'beta',
+  'gamma',
+  'sum',
+  'range',
+  'face',
+] as const satisfies readonly (keyof Model['triangle']['checks'])[];
+type CheckKey = (typeof CHECKS)[number];
 
-interface Check {
+interface CheckRow {
   el: HTMLElement;
   mark: HTMLElement;
   status: HTMLElement;
 }
 
-export class TrianglePanel {
+export class TrianglePanel implements Panel {
   readonly el: HTMLElement;
+  private readonly steps: StepRows;
   private readonly caseEl: HTMLElement;
   private readonly s: Record<string, NumberSlot> = {};
-  private readonly checks: Record<string, Check> = {};
+  private readonly checks: Record<CheckKey, CheckRow> = {} as Record<CheckKey, CheckRow>;
   private readonly errNote: HTMLElement;
   private readonly methodNote: HTMLElement;
 
@@ -57,7 +41,7 @@ export class TrianglePanel {
     const n = (q: string) => (this.s[q] = new NumberSlot(q)).el;
     const eq = () => h('span', { class: 'eq' }, '=');
     const cell = (letter: string) => h('span', { class: 'cell' }, h('span', { class: 'letter' }, letter), n(letter));
-    const check = (key: string, formula: HTMLElement) => {
+    const check = (key: CheckKey, formula: HTMLElement) => {
       const mark = h('span', { class: 'mark', 'aria-hidden': 'true' }, '');
       const status = h('span', { class: 'sr-only' });
       const el = h('li', { class: 'check', 'data-check': key }, mark, formula, status);
@@ -146,17 +130,17 @@ export class TrianglePanel {
         h('span', { class: 'err' }, ' error vs exact: ', n('tErrorUlps'), ' ulp', this.errNote),
       ),
     );
+    this.steps = new StepRows(this.el, 'triangle');
   }
 
   /** Step mode: only the rows revealed by step n (0 shows all). */
   applyStep(n: number): void {
-    const rows = visibleRows('triangle', n);
-    for (const el of this.el.querySelectorAll('[data-step]'))
-      toggleClass(el, 'step-hidden', rows !== null && !rows.has(el.getAttribute('data-step')!));
+    this.steps.apply(n);
   }
 
-  update(state: AppState, t: TriangleTrace, cramer: TriangleTrace, exact: TriangleTrace): void {
-    const dg = state.digits;
+  update(model: Model): void {
+    const { trace: t, cramer, exact, checks } = model.triangle;
+    const dg = model.state.digits;
     const s = this.s;
     for (const k of ENTRIES) s[k].set(cramer[k], dg);
     s.beta.set(t.beta, dg);
@@ -164,25 +148,17 @@ export class TrianglePanel {
     s.alpha.set(t.alpha, dg);
     s.tPlane.set(t.tPlane, dg);
     s.t.set(t.t, dg);
-    s.tErrorUlps.set(
-      t.hit && exact.hit ? (t.precision === 'float32' ? ulpDistance32 : ulpDistance)(t.t, exact.t) : NaN,
-      3,
-    );
+    s.tErrorUlps.set(model.triangle.errorUlps, 3);
     setText(this.errNote, verdictNote(t.hit, exact.hit));
     setText(this.methodNote, triangleMethodNote(t.method, t.decidedBy));
     setAttr(this.methodNote, 'data-decided-by', t.decidedBy ?? '');
-    const c = triangleCase(t);
+    const c = model.triangle.case;
     setText(this.caseEl, c.text);
-    this.caseEl.setAttribute('data-case', c.id);
-    const planeOk = Number.isFinite(t.tPlane) && t.invalid === undefined;
-    this.setCheck('beta', planeOk ? t.beta >= 0 : null);
-    this.setCheck('gamma', planeOk ? t.gamma >= 0 : null);
-    this.setCheck('sum', planeOk ? t.beta + t.gamma <= 1 : null);
-    this.setCheck('range', planeOk ? t.tPlane >= 0 && t.tPlane <= Number.MAX_VALUE : null);
-    this.setCheck('face', planeOk ? !t.culled : null);
+    setAttr(this.caseEl, 'data-case', c.id);
+    for (const k of CHECKS) this.setCheck(k, checks[k]);
   }
 
-  private setCheck(key: string, pass: boolean | null): void {
+  private setCheck(key: CheckKey, pass: Check): void {
     const c = this.checks[key];
     setText(c.mark, pass === null ? '·' : pass ? '✓' : '✗');
     toggleClass(c.el, 'pass', pass === true);

@@ -2,9 +2,9 @@
 // handle on its surface, and the triangle's vertices. Mouse, touch and pen
 // alike (pointer events). A handle moves on the plane through it facing the
 // camera; with Shift along the view direction; with X, Y or Z held down along
-// that axis. Handles only write to the state (through `onMove`); picking is
-// done in screen space against the handles' projected positions, so nothing
-// allocates per pointer move.
+// that axis. Handles only write to the state (moveHandle), then tell their
+// owner (`onMove`) so it schedules a frame; picking is done in screen space
+// against the handles' projected positions, so nothing allocates per pointer move.
 
 import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector2, Vector3 } from 'three';
 import type { AppState } from '../state/state';
@@ -28,8 +28,8 @@ const PICK_PX = 18;
 const HANDLE_PX = 9;
 
 export interface HandleCallbacks {
-  /** A handle moved to `p` (world): write it to the state and schedule a frame. */
-  onMove(key: HandleKey, p: Vector3): void;
+  /** A handle moved (the state has its new position): schedule a frame. */
+  onMove(key: HandleKey): void;
   onDragStart(key: HandleKey): void;
   onDragEnd(key: HandleKey): void;
   /** The hovered handle changed (repaint its size). */
@@ -228,7 +228,7 @@ export class Handles {
       // Clean the binary noise of k·0.1 so typed and dragged values agree.
       p.set(Number(p.x.toFixed(10)), Number(p.y.toFixed(10)), Number(p.z.toFixed(10)));
     }
-    this.cb.onMove(this.dragging, p);
+    if (moveHandle(this.state, this.dragging, p)) this.cb.onMove(this.dragging);
   };
 
   private readonly up = (ev: PointerEvent) => {
@@ -246,4 +246,38 @@ export class Handles {
     if (ev.type === 'keydown') this.keys.add(k);
     else this.keys.delete(k);
   };
+}
+
+/**
+ * Writes a handle's new world position p to the state; false when the state
+ * refused it (d would be the zero vector, R not positive).
+ */
+export function moveHandle(state: AppState, key: HandleKey, p: { x: number; y: number; z: number }): boolean {
+  switch (key) {
+    case 'dTip': {
+      // d = tip − e; never the zero vector.
+      const dx = p.x - state.e.x,
+        dy = p.y - state.e.y,
+        dz = p.z - state.e.z;
+      if (dx === 0 && dy === 0 && dz === 0) return false;
+      put(state.d, dx, dy, dz);
+      return true;
+    }
+    case 'radius': {
+      let R = Math.hypot(p.x - state.center.x, p.y - state.center.y, p.z - state.center.z);
+      if (state.snap > 0) R = Math.max(state.snap, Number((Math.round(R / state.snap) * state.snap).toFixed(10)));
+      if (!(R > 0)) return false;
+      state.radius = R;
+      return true;
+    }
+    default:
+      put(state[key], p.x, p.y, p.z);
+      return true;
+  }
+}
+
+function put(v: { x: number; y: number; z: number }, x: number, y: number, z: number): void {
+  v.x = x;
+  v.y = y;
+  v.z = z;
 }

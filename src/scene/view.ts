@@ -28,8 +28,9 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import type { SphereTrace, TriangleTrace, Vec3 } from '../math';
-import { rayPoint, sphereNormal } from '../math';
+import type { Vec3 } from '../math';
+import { rayPoint } from '../math';
+import type { Model } from '../state/model';
 import type { AppState } from '../state/state';
 
 /** Okabe–Ito colours: distinguishable with the common colour blindnesses. */
@@ -45,11 +46,6 @@ export const COLORS = {
   gamma: 0x009e73,
   handle: 0xcc79a7,
 };
-
-export interface Traces {
-  sphere: SphereTrace;
-  triangle: TriangleTrace;
-}
 
 const RAY_FORWARD = 40; // scene units drawn ahead of e
 const RAY_BACK = 12; // scene units drawn behind e (dashed: t < 0)
@@ -122,7 +118,6 @@ function tint(m: Mesh, w: number): void {
 const tmpA = new Vector3();
 const tmpB = new Vector3();
 const tmpP: Vec3 = { x: 0, y: 0, z: 0 };
-const tmpN: Vec3 = { x: 0, y: 0, z: 0 };
 
 export class SceneView {
   readonly renderer: WebGLRenderer;
@@ -150,7 +145,6 @@ export class SceneView {
   private readonly rayMaterial: LineBasicMaterial;
   private readonly rayBackMaterial: LineDashedMaterial;
   private readonly grid: GridHelper;
-  private normalsShown = true;
   /** The canvas's CSS size, kept by resize(): reading clientWidth would force a layout. */
   width = 1;
   height = 1;
@@ -335,8 +329,9 @@ export class SceneView {
     return out.multiplyScalar(state.radius).add(tmpA.set(state.center.x, state.center.y, state.center.z));
   }
 
-  /** Updates every object from the state and the traces, in place. */
-  update(state: AppState, traces: Traces): void {
+  /** Updates every object from the model (the state and its traces), in place. */
+  update(model: Model): void {
+    const state = model.state;
     const { e, d } = state;
     const showSphere = state.view !== 'triangle';
     const showTriangle = state.view !== 'sphere';
@@ -346,14 +341,20 @@ export class SceneView {
     this.sphereGroup.position.set(state.center.x, state.center.y, state.center.z);
     this.sphereGroup.scale.setScalar(state.radius);
 
+    // In step mode the hits appear with the step that finds them, the normals with the step that derives them.
+    const step = state.step;
+    const sphereRoots = step === 0 || step >= 6;
+    const sphereNormals = step === 0 || step >= 7;
+    const triangleHit = step === 0 || step >= 10;
+
     setTriangle(this.triMesh, state.a, state.b, state.c);
-    const tr = traces.triangle;
-    const planeHit = Number.isFinite(tr.tPlane) && showTriangle;
+    const tr = model.triangle.trace;
+    const planeHit = Number.isFinite(tr.tPlane) && showTriangle && triangleHit;
     if (planeHit) {
-      rayPoint(tmpP, e, d, tr.tPlane);
-      setTriangle(this.subTris[0], tmpP, state.b, state.c); // opposite a: weight α
-      setTriangle(this.subTris[1], tmpP, state.c, state.a); // opposite b: weight β
-      setTriangle(this.subTris[2], tmpP, state.a, state.b); // opposite c: weight γ
+      const p = model.triangle.planePoint;
+      setTriangle(this.subTris[0], p, state.b, state.c); // opposite a: weight α
+      setTriangle(this.subTris[1], p, state.c, state.a); // opposite b: weight β
+      setTriangle(this.subTris[2], p, state.a, state.b); // opposite c: weight γ
       tint(this.subTris[0], tr.alpha);
       tint(this.subTris[1], tr.beta);
       tint(this.subTris[2], tr.gamma);
@@ -392,18 +393,17 @@ export class SceneView {
       this.dArrow.setLength(len, Math.min(0.35, len * 0.35), Math.min(0.18, len * 0.2));
     }
 
-    // Hit marks: the sphere's two roots (entry, exit), then the triangle's hit.
-    // In step mode the hits appear with the step that finds them.
-    const step = state.step;
-    const sphereRoots = step === 0 || step >= 6;
-    const triangleHit = step === 0 || step >= 10;
-    this.normalsShown = step === 0 || step >= 7;
-    const st = traces.sphere;
-    this.mark(0, sphereRoots && showSphere && Number.isFinite(st.t0), st.t0, 't₀', state, 'sphere');
-    this.mark(1, sphereRoots && showSphere && Number.isFinite(st.t1) && st.t1 !== st.t0, st.t1, 't₁', state, 'sphere');
-    this.normalsShown = step === 0 || step >= 10;
-    this.mark(2, triangleHit && showTriangle && tr.hit, tr.t, 't', state, 'triangle');
-    for (const m of this.subTris) m.visible &&= triangleHit;
+    // Hit marks: the sphere's two roots (entry, exit), then the triangle's hit,
+    // at the points and normals the model holds.
+    const sm = model.sphere;
+    const st = sm.trace;
+    const show0 = sphereRoots && showSphere && Number.isFinite(st.t0);
+    const show1 = sphereRoots && showSphere && Number.isFinite(st.t1) && st.t1 !== st.t0;
+    this.mark(0, show0, sphereNormals, st.t0, 't₀', sm.rootPoints[0], sm.rootNormals[0], 1);
+    this.mark(1, show1, sphereNormals, st.t1, 't₁', sm.rootPoints[1], sm.rootNormals[1], 1);
+    // The triangle's unit normal, turned to face the ray's origin side.
+    const facing = tr.normal.x * d.x + tr.normal.y * d.y + tr.normal.z * d.z > 0 ? -1 : 1;
+    this.mark(2, triangleHit && showTriangle && tr.hit, triangleHit, tr.t, 't', tr.point, tr.normal, facing);
 
     // Labels at the points.
     const L = this.pointLabels;
@@ -418,47 +418,20 @@ export class SceneView {
     L.a.visible = L.b.visible = L.c.visible = showTriangle;
   }
 
-  private mark(i: number, show: boolean, t: number, name: string, state: AppState, kind: 'sphere' | 'triangle') {
+  /** Hit mark i at point p, labelled `name = t`, with the normal n·sign when `showNormal`. */
+  private mark(i: number, show: boolean, showNormal: boolean, t: number, name: string, p: Vec3, n: Vec3, sign: number) {
     const m = this.hitMarks[i];
-    const n = this.normals[i];
+    const arrow = this.normals[i];
     m.visible = show;
-    n.visible = show && this.normalsShown;
+    arrow.visible = show && showNormal;
     this.hitLabels[i].visible = show;
     if (!show) return;
-    rayPoint(tmpP, state.e, state.d, t);
-    m.position.set(tmpP.x, tmpP.y, tmpP.z);
-    if (kind === 'sphere') sphereNormal(tmpN, state.center, state.radius, tmpP);
-    else {
-      // The triangle's unit normal, turned to face the ray's origin side.
-      const nn = this.triNormal(state);
-      const facing = nn.x * state.d.x + nn.y * state.d.y + nn.z * state.d.z > 0 ? -1 : 1;
-      tmpN.x = nn.x * facing;
-      tmpN.y = nn.y * facing;
-      tmpN.z = nn.z * facing;
-    }
-    n.position.copy(m.position);
-    n.setDirection(tmpB.set(tmpN.x, tmpN.y, tmpN.z));
+    m.position.set(p.x, p.y, p.z);
+    arrow.position.copy(m.position);
+    arrow.setDirection(tmpB.set(sign * n.x, sign * n.y, sign * n.z));
     const el = this.hitLabels[i].element;
     const text = `${name} = ${formatShort(t)}`;
     if (el.textContent !== text) el.textContent = text;
-  }
-
-  private readonly nTmp: Vec3 = { x: 0, y: 0, z: 1 };
-  private triNormal(s: AppState): Vec3 {
-    const e1x = s.b.x - s.a.x,
-      e1y = s.b.y - s.a.y,
-      e1z = s.b.z - s.a.z;
-    const e2x = s.c.x - s.a.x,
-      e2y = s.c.y - s.a.y,
-      e2z = s.c.z - s.a.z;
-    const nx = e1y * e2z - e1z * e2y,
-      ny = e1z * e2x - e1x * e2z,
-      nz = e1x * e2y - e1y * e2x;
-    const l = Math.hypot(nx, ny, nz) || 1;
-    this.nTmp.x = nx / l;
-    this.nTmp.y = ny / l;
-    this.nTmp.z = nz / l;
-    return this.nTmp;
   }
 
   /**

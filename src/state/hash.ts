@@ -80,6 +80,3 @@ export function toHash(s: AppState): string {
     if (SCHEMA[key].always || !isDefault(s, key)) parts.push(`${urlName(key)}=${formatValue(key, s[key])}`);
   return '#' + parts.join('&');
 }
-
-// The controls still read these from here until they are generated from the schema (next commit).
-export { COORD_LIMIT, parseNumber } from './state';
