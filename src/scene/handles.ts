@@ -12,15 +12,6 @@ import { COLORS, type SceneView } from './view';
 
 export type HandleKey = 'e' | 'dTip' | 'center' | 'radius' | 'a' | 'b' | 'c';
 export const HANDLE_KEYS: readonly HandleKey[] = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c'];
-export const HANDLE_NAMES: Record<HandleKey, string> = {
-  e: 'ray origin e',
-  dTip: 'tip of the direction d (at e + d)',
-  center: 'sphere centre c',
-  radius: 'sphere radius R',
-  a: 'triangle vertex a',
-  b: 'triangle vertex b',
-  c: 'triangle vertex c',
-};
 
 /** Pick radius in CSS pixels: a fingertip. */
 const PICK_PX = 18;

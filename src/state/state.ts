@@ -193,12 +193,8 @@ type ValueOf<K> = K extends { default: infer T } ? T : never;
 /** The state: one field per row of SCHEMA, of that row's type. */
 export type AppState = { [K in keyof typeof SCHEMA]: ValueOf<(typeof SCHEMA)[K]> };
 export type StateKey = keyof AppState;
-export type View = AppState['view'];
 
 export const STATE_KEYS = Object.keys(SCHEMA) as StateKey[];
-/** The vector keys (points and the direction), in table order. */
-export type PointKey = { [K in StateKey]: AppState[K] extends Vec3 ? K : never }[StateKey];
-export const POINT_KEYS = STATE_KEYS.filter((k) => SCHEMA[k].kind === 'vec') as PointKey[];
 
 /** A key's row, widened to the union of kinds (switch on `kind`). */
 export function keySpec(key: StateKey): AnyKey {
