@@ -57,11 +57,11 @@ export class Settings implements Panel {
     const control = k.control!;
     const label = control.label ?? k.name;
     const options = k.kind === 'choice' ? (k.options as readonly (string | number)[]) : [];
-    const optionLabel = (i: number) => control.optionLabels?.[i] ?? String(options[i]);
+    const optionLabel = (o: string | number) => control.optionLabels?.[String(o)] ?? String(o);
     if (control.kind === 'segmented') {
       // One click per choice (snapping must be one click away for a lecturer).
-      const buttons = options.map((o, i) => {
-        const b = h('button', { type: 'button', 'data-option': String(o), 'aria-pressed': 'false' }, optionLabel(i));
+      const buttons = options.map((o) => {
+        const b = h('button', { type: 'button', 'data-option': String(o), 'aria-pressed': 'false' }, optionLabel(o));
         b.addEventListener('click', () => this.set(key, String(o)));
         return b;
       });
@@ -76,7 +76,7 @@ export class Settings implements Panel {
     let input: HTMLInputElement | HTMLSelectElement;
     if (control.kind === 'select') {
       const select = h('select', { id });
-      options.forEach((o, i) => select.append(h('option', { value: String(o) }, optionLabel(i))));
+      for (const o of options) select.append(h('option', { value: String(o) }, optionLabel(o)));
       select.addEventListener('change', () => this.set(key, select.value));
       input = select;
     } else if (control.kind === 'checkbox') {

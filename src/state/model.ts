@@ -11,6 +11,7 @@ import {
   createSlips,
   createSphereTrace,
   createTriangleTrace,
+  hasPrecision,
   rayPoint,
   sphereNormal,
   traceSphere,
@@ -144,7 +145,9 @@ export function computeModel(s: AppState, model: Model): Model {
 
   // The sphere: the chosen method, then exact over the same [tMin, tMax].
   o.sphereOptions.method = s.sphereMethod;
-  o.sphereOptions.precision = s.precision;
+  // A method that has no version in the chosen precision (robust, exact in
+  // float32) runs in its own default: the math throws for combinations that do not exist.
+  o.sphereOptions.precision = hasPrecision('sphere', s.sphereMethod, s.precision) ? s.precision : 'float64';
   o.sphereOptions.tMin = o.sphereExactOptions.tMin = s.tMin;
   o.sphereOptions.tMax = o.sphereExactOptions.tMax = s.tMax;
   const sm = model.sphere;
@@ -168,7 +171,7 @@ export function computeModel(s: AppState, model: Model): Model {
 
   // The triangle: the chosen method, Cramer's rule (float64, as on the board), exact.
   o.triangleOptions.method = s.triangleMethod;
-  o.triangleOptions.precision = s.precision;
+  o.triangleOptions.precision = hasPrecision('triangle', s.triangleMethod, s.precision) ? s.precision : 'float64';
   o.triangleOptions.cullBackfaces =
     o.cramerOptions.cullBackfaces =
     o.triangleExactOptions.cullBackfaces =

@@ -6,7 +6,15 @@
 // Text is only ever parsed as numbers or matched against fixed lists — never
 // as HTML.
 
-import { SPHERE_METHODS, TRIANGLE_METHODS, type Precision, type Vec3 } from '../math';
+import {
+  DEFAULT_PRECISION,
+  DEFAULT_SPHERE_METHOD,
+  DEFAULT_TRIANGLE_METHOD,
+  methodsOf,
+  PRECISIONS,
+  type Precision,
+  type Vec3,
+} from '../math';
 import { STEPS } from './steps';
 
 /**
@@ -29,8 +37,8 @@ export interface Control {
   kind: 'select' | 'segmented' | 'stepper' | 'text' | 'checkbox' | 'value';
   /** The control's label (the key's name when absent). */
   label?: string;
-  /** The choices' labels, in the order of `options` (the values themselves when absent). */
-  optionLabels?: readonly string[];
+  /** Labels of the choices that are not shown as their own value. */
+  optionLabels?: Readonly<Record<string, string>>;
 }
 
 interface KeyBase<T> {
@@ -113,7 +121,6 @@ const flag = (name: string, extra: Partial<FlagKey> = {}): FlagKey => ({
 /** Each coordinate of a vector key. */
 const COORDINATE = num('x', 0, { min: -COORD_LIMIT, max: COORD_LIMIT });
 
-export const PRECISIONS = ['float64', 'float32'] as const satisfies readonly Precision[];
 export const VIEWS = ['both', 'sphere', 'triangle'] as const;
 /** Grid steps for drags and nudges (0: off). */
 export const SNAPS = [0, 0.1, 0.5] as const;
@@ -140,22 +147,22 @@ export const SCHEMA = {
   a: vec('a', 3.5, -2.5, -2),
   b: vec('b', 6, -2.5, 0),
   c: vec('c', 4.5, 1, -1),
-  sphereMethod: choice('sphereMethod', SPHERE_METHODS, 'stable', {
+  sphereMethod: choice('sphereMethod', methodsOf('sphere'), DEFAULT_SPHERE_METHOD, {
     always: true,
     control: { kind: 'select', label: 'Sphere method' },
   }),
-  triangleMethod: choice('triangleMethod', TRIANGLE_METHODS, 'watertight', {
+  triangleMethod: choice('triangleMethod', methodsOf('triangle'), DEFAULT_TRIANGLE_METHOD, {
     always: true,
     control: { kind: 'select', label: 'Triangle method' },
   }),
-  precision: choice<Precision>('precision', PRECISIONS, 'float64', {
+  precision: choice<Precision>('precision', PRECISIONS, DEFAULT_PRECISION, {
     always: true,
-    control: { kind: 'select', label: 'Precision', optionLabels: ['float64', 'float32 (GPU-like)'] },
+    control: { kind: 'select', label: 'Precision', optionLabels: { float32: 'float32 (GPU-like)' } },
   }),
   /** Which primitives are shown. */
   view: choice<(typeof VIEWS)[number]>('view', VIEWS, 'both', {
     always: true,
-    control: { kind: 'select', label: 'Show', optionLabels: ['sphere and triangle', 'sphere', 'triangle'] },
+    control: { kind: 'select', label: 'Show', optionLabels: { both: 'sphere and triangle' } },
   }),
   /** Significant digits shown. */
   digits: num('digits', 6, {
@@ -167,7 +174,7 @@ export const SCHEMA = {
   }),
   /** Grid snapping for drags and nudges (0: off). */
   snap: choice<number>('snap', SNAPS, 0, {
-    control: { kind: 'segmented', label: 'Snap to grid', optionLabels: ['off', '0.1', '0.5'] },
+    control: { kind: 'segmented', label: 'Snap to grid', optionLabels: { 0: 'off' } },
   }),
   /** Reject a triangle whose back faces the ray. */
   cullBackfaces: flag('cull', { url: 'cull', control: { kind: 'checkbox', label: 'Cull back faces' } }),

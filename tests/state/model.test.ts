@@ -159,6 +159,20 @@ describe('each case name, on a scene that produces it', () => {
   });
 });
 
+test('a method with no float32 version (robust, exact) runs in float64 instead of throwing', () => {
+  const s = defaultState();
+  s.precision = 'float32';
+  s.sphereMethod = 'robust';
+  s.triangleMethod = 'exact';
+  const m = computeModel(s, createModel());
+  expect([m.sphere.trace.method, m.sphere.trace.precision]).toEqual(['robust', 'float64']);
+  expect([m.triangle.trace.method, m.triangle.trace.precision]).toEqual(['exact', 'float64']);
+  expect(m.sphere.trace.t).toBe(5 / 3);
+  expect(m.triangle.trace.t).toBe(4.2);
+  s.sphereMethod = 'textbook';
+  expect(computeModel(s, m).sphere.trace.precision).toBe('float32');
+});
+
 describe('one model, refilled', () => {
   test('a second call with another state keeps nothing of the first', () => {
     // Every preset and hard case in turn through one model, each compared with a fresh model of the same state.
