@@ -77,6 +77,8 @@ export interface StateJSON {
   precision?: string;
   cullBackfaces: boolean;
   tMin?: number;
+  /** +∞ (the default) comes back from JSON as null. */
+  tMax?: number | null;
 }
 
 export function pageState(page: Page): Promise<StateJSON> {
