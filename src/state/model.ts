@@ -11,11 +11,12 @@ import {
   createSlips,
   createSphereTrace,
   createTriangleTrace,
-  hasPrecision,
   rayPoint,
   sphereNormal,
+  SPHERE_REGISTRY,
   traceSphere,
   traceTriangle,
+  TRIANGLE_REGISTRY,
   ulpDistance,
   ulpDistance32,
   type Ray,
@@ -147,7 +148,8 @@ export function computeModel(s: AppState, model: Model): Model {
   o.sphereOptions.method = s.sphereMethod;
   // A method that has no version in the chosen precision (robust, exact in
   // float32) runs in its own default: the math throws for combinations that do not exist.
-  o.sphereOptions.precision = hasPrecision('sphere', s.sphereMethod, s.precision) ? s.precision : 'float64';
+  // (Read from the registry directly: hasPrecision builds a list on every call.)
+  o.sphereOptions.precision = SPHERE_REGISTRY[s.sphereMethod].kernels[s.precision] ? s.precision : 'float64';
   o.sphereOptions.tMin = o.sphereExactOptions.tMin = s.tMin;
   o.sphereOptions.tMax = o.sphereExactOptions.tMax = s.tMax;
   const sm = model.sphere;
@@ -171,7 +173,7 @@ export function computeModel(s: AppState, model: Model): Model {
 
   // The triangle: the chosen method, Cramer's rule (float64, as on the board), exact.
   o.triangleOptions.method = s.triangleMethod;
-  o.triangleOptions.precision = hasPrecision('triangle', s.triangleMethod, s.precision) ? s.precision : 'float64';
+  o.triangleOptions.precision = TRIANGLE_REGISTRY[s.triangleMethod].kernels[s.precision] ? s.precision : 'float64';
   o.triangleOptions.cullBackfaces =
     o.cramerOptions.cullBackfaces =
     o.triangleExactOptions.cullBackfaces =
