@@ -13,6 +13,7 @@ import {
   kernel,
   ROBUST,
   ROBUST_BASE,
+  ROBUST_ULPS,
   SPHERE_CONTENDERS,
   TRIANGLE_CONTENDERS,
   type Contender,
@@ -44,8 +45,9 @@ function inChild(args: string[]): PairTiming {
   return JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming;
 }
 
-// In a child: one kernel against three.js's Ray (--pair kind method precision),
-// or robust against the method it refines (--base kind); print the timing.
+// In a child: one kernel against three.js's Ray (--pair kind method precision
+// [maxUlps]), or robust against the method it refines (--base kind [maxUlps]);
+// print the timing.
 const three = (kind: string) =>
   kind === 'sphere'
     ? { name: 'three.js Ray', run: () => peerSpheres(peer) }
@@ -54,11 +56,23 @@ const pairArg = process.argv.indexOf('--pair');
 const baseArg = process.argv.indexOf('--base');
 if (pairArg >= 0 || baseArg >= 0) {
   const kind = process.argv[Math.max(pairArg, baseArg) + 1] as 'sphere' | 'triangle';
-  const [method, precision] = process.argv.slice(pairArg + 2);
+  const [method, precision, ulps] = process.argv.slice(pairArg + 2);
+  const [bUlps] = process.argv.slice(baseArg + 2);
+  const maxUlps = (x: string | undefined) => (x ? Number(x) : undefined);
   const [t] =
     pairArg >= 0
-      ? timePairs(three(kind), [kernel(kind, { method, precision: precision as Precision }, scene, out)], n, rounds)
-      : timePairs(kernel(kind, ROBUST_BASE[kind], scene, out), [kernel(kind, ROBUST, scene, out)], n, rounds);
+      ? timePairs(
+          three(kind),
+          [kernel(kind, { method, precision: precision as Precision, maxUlps: maxUlps(ulps) }, scene, out)],
+          n,
+          rounds,
+        )
+      : timePairs(
+          kernel(kind, ROBUST_BASE[kind], scene, out),
+          [kernel(kind, { ...ROBUST, maxUlps: maxUlps(bUlps) }, scene, out)],
+          n,
+          rounds,
+        );
   console.log(JSON.stringify(t));
   process.exit(0);
 }
@@ -66,7 +80,8 @@ if (pairArg >= 0 || baseArg >= 0) {
 // Three fresh processes per pair; the one with the median ratio is reported.
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
 function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
-  const runs = Array.from({ length: REPEATS }, () => inChild(['--pair', kind, m.method, m.precision])).sort(
+  const args = ['--pair', kind, m.method, m.precision, ...(m.maxUlps === undefined ? [] : [String(m.maxUlps)])];
+  const runs = Array.from({ length: REPEATS }, () => inChild(args)).sort(
     (a, b) => a.ratio - b.ratio,
   );
   return runs[runs.length >> 1];
@@ -74,11 +89,19 @@ function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
 const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
 const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
 
-function baseRatio(kind: 'sphere' | 'triangle'): number {
-  const runs = Array.from({ length: REPEATS }, () => inChild(['--base', kind]).ratio).sort((a, b) => a - b);
+function baseRatio(kind: 'sphere' | 'triangle', maxUlps: number): number {
+  const runs = Array.from({ length: REPEATS }, () => inChild(['--base', kind, String(maxUlps)]).ratio).sort(
+    (a, b) => a - b,
+  );
   return runs[runs.length >> 1];
 }
-const robustVsBase = { sphere: baseRatio('sphere'), triangle: baseRatio('triangle') };
+// robust at each maxUlps against its base, keyed by maxUlps.
+const robustVsBase = {
+  sphere: Object.fromEntries(ROBUST_ULPS.map((m) => [m, baseRatio('sphere', m)])),
+  triangle: Object.fromEntries(ROBUST_ULPS.map((m) => [m, baseRatio('triangle', m)])),
+};
+const vsBase = (k: 'sphere' | 'triangle') =>
+  ROBUST_ULPS.map((m) => `${robustVsBase[k][m].toFixed(2)} at ${m} ulps`).join(', ');
 
 // Errors on the hard cases.
 const entries = buildEntries(sphereTimes, triangleTimes, 400);
@@ -89,7 +112,7 @@ const header = [
   `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (${ofRuns}), the ratio from that pair;`,
   `errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
   `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
-  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}): sphere robust/stable ${robustVsBase.sphere.toFixed(2)}, triangle robust/watertight ${robustVsBase.triangle.toFixed(2)} (the precision issue's target: 0.60 each).`,
+  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}), at maxUlps 1, 4, 16, 64: sphere robust/stable ${vsBase('sphere')}; triangle robust/watertight ${vsBase('triangle')} (targets: sphere ≥ 0.6 at 64 and ≥ 0.4 at 4, triangle ≥ 0.75 at 64 and ≥ 0.6 at 4).`,
 ].join('\n');
 const md = markdown(entries, header);
 console.log(md);

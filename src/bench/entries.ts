@@ -14,12 +14,17 @@ import { median, type Contestant, type PairTiming } from './harness';
 import type { BenchScene } from './scene';
 import type { Entry } from './summary';
 
-export type Contender = { method: string; precision: Precision };
+/** A kernel to time: method and precision, and robust's certified bound on t (maxUlps, default 4). */
+export type Contender = { method: string; precision: Precision; maxUlps?: number };
+
+/** robust's error knob, drawn as one curve: t certified within 1, 4, 16 and 64 ulps. */
+export const ROBUST_ULPS = [1, 4, 16, 64];
+const robustAt = ROBUST_ULPS.map((maxUlps) => ({ method: 'robust', precision: 'float64' as Precision, maxUlps }));
 
 export const SPHERE_CONTENDERS: Contender[] = [
   { method: 'textbook', precision: 'float64' },
   { method: 'stable', precision: 'float64' },
-  { method: 'robust', precision: 'float64' },
+  ...robustAt,
   { method: 'textbook', precision: 'float32' },
   { method: 'stable', precision: 'float32' },
 ];
@@ -29,10 +34,11 @@ export const TRIANGLE_CONTENDERS: Contender[] = [
     { method, precision: 'float64' as Precision },
     { method, precision: 'float32' as Precision },
   ]),
-  { method: 'robust', precision: 'float64' },
+  ...robustAt,
 ];
 
-export const label = (m: Contender) => `${m.method} ${m.precision}`;
+export const label = (m: Contender) =>
+  m.maxUlps === undefined ? `${m.method} ${m.precision}` : `${m.method} ${m.precision} ≤${m.maxUlps} ulps`;
 
 /** One batch kernel over the ordinary scene, as a contestant for the harness (out receives the t's). */
 export function kernel(kind: 'sphere' | 'triangle', m: Contender, scene: BenchScene, out: Float64Array): Contestant {
@@ -73,7 +79,7 @@ export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTimin
       kind: 'sphere',
       mTestsPerS: sphereTimes[k].mTestsPerS,
       ratio: sphereTimes[k].ratio,
-      families: sf.map((f) => measure(f, m.method, m.precision)),
+      families: sf.map((f) => measure(f, m.method, m.precision, m.maxUlps)),
     }),
   );
   entries.push({
@@ -93,7 +99,7 @@ export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTimin
       kind: 'triangle',
       mTestsPerS: triangleTimes[k].mTestsPerS,
       ratio: triangleTimes[k].ratio,
-      families: tf.map((f) => measure(f, m.method, m.precision)),
+      families: tf.map((f) => measure(f, m.method, m.precision, m.maxUlps)),
     }),
   );
   return entries;

@@ -463,11 +463,11 @@ function quantile(xs: number[], q: number): number {
 }
 
 /** Runs one method × precision over a family with the batch kernels and compares with exact. */
-export function measure(f: Family, method: string, precision: Precision): FamilyStats {
+export function measure(f: Family, method: string, precision: Precision, maxUlps?: number): FamilyStats {
   const out = new Float64Array(f.exact.length);
   if (f.kind === 'sphere')
-    intersectSpheres(f.rays, f.spheres, out, { method: method as 'stable', precision, tMin: f.tMin });
-  else intersectTriangles(f.rays, f.triangles, out, { method: method as 'watertight', precision });
+    intersectSpheres(f.rays, f.spheres, out, { method: method as 'stable', precision, tMin: f.tMin, maxUlps });
+  else intersectTriangles(f.rays, f.triangles, out, { method: method as 'watertight', precision, maxUlps });
   const stats = compare(f, out, method, precision);
   if (f.kind === 'triangle') stats.baryMax = baryError(f, out, method as TriangleMethod, precision);
   return stats;

@@ -18,7 +18,7 @@ import {
   triangleMollerTrumbore32,
   triangleWatertight32,
 } from './float32';
-import { sphereRobust } from './robust';
+import { checkMaxUlps, DEFAULT_MAX_ULPS, sphereRobust } from './robust';
 import { triangleRobust } from './robustTriangle';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
@@ -46,6 +46,7 @@ export function intersectSpheres(
   const n = Math.min(Math.floor(rays.length / 6), Math.floor(spheres.length / 4), out.length);
   const method = options.method ?? 'stable';
   const precision = options.precision ?? 'float64';
+  const maxUlps = options.maxUlps === undefined ? DEFAULT_MAX_ULPS : checkMaxUlps(options.maxUlps);
   // Methods and precisions the kernels do not have, and bad ranges, miss everywhere.
   const ok = resolveRange(options.tMin, options.tMax, range);
   const f32 = precision === 'float32';
@@ -53,7 +54,7 @@ export function intersectSpheres(
     if (method === 'textbook')
       return (f32 ? sphereTextbook32 : sphereTextbook)(rays, spheres, out, n, range[0], range[1]);
     if (method === 'stable') return (f32 ? sphereStable32 : sphereStable)(rays, spheres, out, n, range[0], range[1]);
-    if (method === 'robust' && !f32) return sphereRobust(rays, spheres, out, n, range[0], range[1]);
+    if (method === 'robust' && !f32) return sphereRobust(rays, spheres, out, n, range[0], range[1], undefined, maxUlps);
   }
   out.fill(Infinity, 0, n);
   return 0;
@@ -70,6 +71,7 @@ export function intersectTriangles(
   const method = options.method ?? 'watertight';
   const precision = options.precision ?? 'float64';
   const cull = options.cullBackfaces === true;
+  const maxUlps = options.maxUlps === undefined ? DEFAULT_MAX_ULPS : checkMaxUlps(options.maxUlps);
   const ok = resolveRange(options.tMin, options.tMax, range);
   const f32 = precision === 'float32';
   const lo = range[0],
@@ -80,7 +82,7 @@ export function intersectTriangles(
       return (f32 ? triangleMollerTrumbore32 : triangleMollerTrumbore)(rays, triangles, out, n, lo, hi, cull);
     if (method === 'watertight')
       return (f32 ? triangleWatertight32 : triangleWatertight)(rays, triangles, out, n, lo, hi, cull);
-    if (method === 'robust' && !f32) return triangleRobust(rays, triangles, out, n, lo, hi, cull);
+    if (method === 'robust' && !f32) return triangleRobust(rays, triangles, out, n, lo, hi, cull, undefined, maxUlps);
   }
   out.fill(Infinity, 0, n);
   return 0;

@@ -119,11 +119,12 @@ function sign(x: bigint): number {
 }
 
 /**
- * sign((−h + σ√D)/A − τ) for A > 0, D ≥ 0, σ = ±1, τ a finite double: is the
- * root σ at, after or before τ? Exact: compare σ√D with W = Aτ + h.
+ * sign((−h + σ√D)/A − τ) for A > 0, D ≥ 0, σ = ±1, τ a finite double or the
+ * fraction [tn, td] (td > 0): is the root σ at, after or before τ? Exact:
+ * compare σ√D with W = Aτ + h.
  */
-function compareRoot(h: bigint, A: bigint, D: bigint, sigma: 1 | -1, tau: number): number {
-  const [tn, td] = dyadic(tau);
+function compareRoot(h: bigint, A: bigint, D: bigint, sigma: 1 | -1, tau: number | [bigint, bigint]): number {
+  const [tn, td] = typeof tau === 'number' ? dyadic(tau) : tau;
   const W = A * tn + h * td; // (Aτ + h)·td
   const X = D * td * td; // D·td²
   if (sigma === 1) return W < 0n ? 1 : sign(X - W * W);
@@ -238,6 +239,80 @@ export function sphereExactOne(
     return sigma === -1 ? t0 : t1;
   }
   return Infinity;
+}
+
+/** t − E and t + E as exact fractions (t, E finite doubles). */
+function interval(t: number, E: number): [[bigint, bigint], [bigint, bigint]] {
+  const [tn, td] = dyadic(t);
+  const [en, ed] = dyadic(E);
+  const den = td * ed;
+  return [
+    [tn * ed - en * td, den],
+    [tn * ed + en * td, den],
+  ];
+}
+
+/**
+ * Is the exact root σ (−1 the smaller, +1 the larger) of ray x[i..] and
+ * sphere p[j..] within E of t, |t − t*| ≤ E, decided exactly? False when the
+ * roots are not real or the input is invalid. (For tests of robust's
+ * certificates.)
+ */
+export function sphereRootWithin(
+  x: Float64Array,
+  i: number,
+  p: Float64Array,
+  j: number,
+  sigma: 1 | -1,
+  t: number,
+  E: number,
+): boolean {
+  if (!Number.isFinite(t) || !(E >= 0) || !Number.isFinite(E)) return false;
+  const xs = [x[i], x[i + 1], x[i + 2], x[i + 3], x[i + 4], x[i + 5], p[j], p[j + 1], p[j + 2], p[j + 3]];
+  if (sphereInputCode(xs[0], xs[1], xs[2], xs[3], xs[4], xs[5], xs[6], xs[7], xs[8], xs[9], true) !== OK) return false;
+  const [Ox, Oy, Oz, Dx, Dy, Dz, Cx, Cy, Cz, R] = toIntegers(xs).ints;
+  const fx = Ox - Cx,
+    fy = Oy - Cy,
+    fz = Oz - Cz;
+  const A = Dx * Dx + Dy * Dy + Dz * Dz;
+  const h = Dx * fx + Dy * fy + Dz * fz;
+  const D = h * h - A * (fx * fx + fy * fy + fz * fz - R * R);
+  if (D < 0n) return false;
+  const [lo, hi] = interval(t, E);
+  return compareRoot(h, A, D, sigma, lo) >= 0 && compareRoot(h, A, D, sigma, hi) <= 0;
+}
+
+/**
+ * Is the exact t where ray x[i..] meets the plane of triangle p[j..] within E
+ * of t, decided exactly? False when parallel or invalid.
+ */
+export function triangleTWithin(x: Float64Array, i: number, p: Float64Array, j: number, t: number, E: number): boolean {
+  if (!Number.isFinite(t) || !(E >= 0) || !Number.isFinite(E)) return false;
+  const xs: number[] = [];
+  for (let k = 0; k < 6; k++) xs.push(x[i + k]);
+  for (let k = 0; k < 9; k++) xs.push(p[j + k]);
+  if (xs.some((v) => !Number.isFinite(v))) return false;
+  const [Ox, Oy, Oz, Dx, Dy, Dz, Ax, Ay, Az, Bx, By, Bz, Cx, Cy, Cz] = toIntegers(xs).ints;
+  const e1x = Bx - Ax,
+    e1y = By - Ay,
+    e1z = Bz - Az;
+  const e2x = Cx - Ax,
+    e2y = Cy - Ay,
+    e2z = Cz - Az;
+  const nx = e1y * e2z - e1z * e2y,
+    ny = e1z * e2x - e1x * e2z,
+    nz = e1x * e2y - e1y * e2x;
+  // t* = n·(a − e)/(n·d); the shift is common to numerator and denominator.
+  let num = nx * (Ax - Ox) + ny * (Ay - Oy) + nz * (Az - Oz);
+  let den = nx * Dx + ny * Dy + nz * Dz;
+  if (den === 0n) return false;
+  if (den < 0n) {
+    num = -num;
+    den = -den;
+  }
+  const [[ln, ld], [hn, hd]] = interval(t, E);
+  // lo ≤ num/den ≤ hi, denominators positive.
+  return ln * den <= num * ld && num * hd <= hn * den;
 }
 
 /** Is (b − a) × (c − a) exactly the zero vector? (collinear or repeated vertices) */

@@ -1,58 +1,255 @@
-// robust sphere: as accurate as `exact` everywhere, and far cheaper on
-// ordinary rays. Tiers, each certifying what it returns with a counted error
-// bound (pbrt's γ(n) = n·u/(1 − n·u), u = 2⁻⁵³):
+// robust sphere: exact verdicts everywhere, and t certified within maxUlps
+// ulps of the correctly rounded root (default 4), each hit paying only for
+// what its bound needs. Every bound is an upper bound on the distance to the
+// exact value computed from the given doubles, in pbrt's γ(n) vocabulary
+// (u = 2⁻⁵³, γ(n) = n·u/(1 − n·u) bounds the relative error of a chain of n
+// roundings; Pharr, Jakob and Humphreys, pbrt-v4 §6.8). Tiers:
 //
-// 1. double, the stable path: the line's verdict is certain when
-//    |R − |l|| > γ(24)·(|f| + R) (|l|'s error, counted in fuzz-shared.ts);
-//    most misses end here. The same bound brackets the gap between the roots,
-//    g = 2√(R² − |l|²)/|d|.
-// 2. one Newton step on P(t) = |f + t d|² − R² from stable's root, with the
-//    residual evaluated almost error-free: f = e − c by TwoSum, t·d by
-//    Dekker/Veltkamp TwoProduct (JavaScript has no FMA), w = f + t d as a
-//    double-double, |w|² − R² summed with TwoSum (Knuth's TwoSum, Dekker's
-//    TwoProduct with Veltkamp's 2^27 + 1 split, as in Shewchuk 1997, "Adaptive
-//    precision floating-point arithmetic"; written out inline, each factor
-//    split once: helpers writing their results to a shared array halved the
-//    triangle's tier 2, measured). For a quadratic the step
-//    is exact up to A·x²/|P′| (x the start's distance to the root, bounded
-//    from P′ = A(2x ∓ g) and the gap's bracket) plus P's and P′'s evaluation
-//    errors over |P′|, all counted. t is kept when the total E satisfies
-//    E ≤ 3u(|t| − E) (then it is within 4 ulps of the correctly rounded
-//    root) and tMin, tMax are clear of it by E. Only the root that decides
-//    the verdict is refined (both when a trace wants them).
+// 1. double, stable's arithmetic (sphere.ts). The line's verdict is certain
+//    when |R − |l̂|| > ε_l (PERP_F, PERP_L below); most misses end here, before
+//    the square roots. For a root t̂ of stable's the residual P(t̂) =
+//    |f + t̂d|² − R² is evaluated in double with f = e − c compensated
+//    (TwoSum) and every other rounding counted; P′(t̂) = 2d·w gives the side
+//    of the root (P′ < 0 before the midpoint), and since
+//    P(t̂) = A·x·(x + σg) with x = t̂ − t* and g the gap between the roots,
+//    |x| = 2|P|/(σP′ + A·g) ≤ E. t̂ is kept when E certifies maxUlps.
+// 2. double-double, when tier 1's E is too wide: one Newton step on P from
+//    stable's root with the residual formed almost error-free (TwoSum,
+//    Dekker/Veltkamp TwoProduct — JavaScript has no FMA — as in Shewchuk 1997,
+//    "Adaptive precision floating-point arithmetic"; written out inline, each
+//    factor split once: helpers writing their results to a shared array
+//    halved the triangle's tier 2, measured). For a quadratic the step is
+//    exact up to A·x²/|P′| (x bounded from P′ and the gap's bracket) plus P's
+//    and P′'s evaluation errors over |P′|; the step's own rounding is known
+//    exactly (TwoSum). Only the root that decides the verdict is refined.
 // 3. exact (exact.ts) when neither certifies: tangents, grazes tighter than
-//    the bounds, roots at tMin or tMax, and inputs beyond ±1e±100 (or with
+//    the bounds, roots at tMin or tMax, and inputs beyond 10^±100 (or with
 //    d·d outside the double range), where the relative bounds stop holding.
 //
-// Stated bound (tests/stability, fuzz-spheres): the verdict is exact's on
-// every input and t is within 4 ulps of the correctly rounded root.
+// Acceptance (ACCEPT below): with |t − t*| ≤ E and E ≤ m·u·(|t| − E), the
+// correctly rounded root is within m ulps of t: every gap between adjacent
+// doubles y < y′ of one sign is at least u·|y′| (2u·2^k inside the binade
+// [2^k, 2^(k+1)), u·2^k just below its start), so m gaps beside t span at
+// least m·u·(|t| − E) on either side, which E does not exceed; and rounding
+// is monotonic, so the rounded root lies between the rounded ends.
+//
+// Stated bound (tests/math/robust-certificates.test.ts, fuzz-spheres): the
+// verdict is exact's on every input; a hit's t is within tBound of the exact
+// root, and tBound ≤ maxUlps ulps of t.
 
 import { sphereExactOne } from './exact';
-import { validBits } from './sphere';
 import type { SphereSteps } from './types';
 
 const u = 2 ** -53;
+/** pbrt's γ(n): a chain of n roundings multiplies a value by at most 1 + γ(n) (and at least 1 − γ(n)). */
 const gamma = (n: number) => (n * u) / (1 - n * u);
-const G24 = gamma(24);
-const U2 = u * u;
-const K = 1 + 16 * u;
+
+/** The default and the smallest allowed maxUlps. */
+export const DEFAULT_MAX_ULPS = 4;
+
+/** maxUlps as robust accepts it: a number ≥ 1 (∞ allowed: any certified t); anything else is a RangeError. */
+export function checkMaxUlps(maxUlps: unknown): number {
+  if (typeof maxUlps !== 'number' || !(maxUlps >= 1))
+    throw new RangeError(
+      `maxUlps must be a number ≥ 1 (the certified bound on t in ulps; default ${DEFAULT_MAX_ULPS}), got ${String(maxUlps)}`,
+    );
+  return maxUlps;
+}
+
+/**
+ * The acceptance factor m·u·(1 − γ(3)): t is kept when E ≤ factor·(|t| − E);
+ * the factor's own rounding, the difference's and the product's are the three
+ * (rounded down, the test stays sufficient).
+ */
+export const acceptFactor = (maxUlps: number) => maxUlps * u * (1 - gamma(3));
+
+/**
+ * Magnitudes where the relative bounds hold: A = d·d, |f|² and R² within
+ * (10⁻¹⁰⁰, 10¹⁰⁰) (|f|² may be 0), so products of up to four such stay finite
+ * and an underflow can only occur in a term already u² smaller than the
+ * quantity it is added to (covered by UNDERFLOW below).
+ */
+const TAME_LO = 1e-100,
+  TAME_HI = 1e100;
+/**
+ * Absolute slack for underflow: a rounding in the subnormal range errs by at
+ * most 2⁻¹⁰⁷⁵ instead of u relative. The bounds below chain at most 64 such
+ * roundings, none amplified (no division by a number below 1 before the final
+ * one by |P′|), so 64·2⁻¹⁰⁷⁴ covers them all.
+ */
+const UNDERFLOW = 64 * 2 ** -1074;
+/**
+ * |l̂ − |l|| ≤ PERP_F·|f| + PERP_L·l̂ for stable's l̂ = fl(√(Σ l̂ᵢ²)), l̂ᵢ =
+ * fl(f̂ᵢ − fl(k̂·dᵢ)), k̂ = fl(ĥ/Â): f̂ᵢ is within u|f̂ᵢ| of fᵢ; ĥ within γ(4)H of
+ * h = d·f (H = Σ|dᵢ||f̂ᵢ| ≤ |d||f̂|: three products, two sums, and f̂'s
+ * rounding); Â within γ(3)A; so k̂ is within γ(8)·H/A of h/A (the division
+ * adds one), and k̂·dᵢ's rounding, f̂'s and the subtraction's add u|f̂| + u|f̂|
+ * + u|l̂| in norm: γ(10)|f̂| + u|l̂|, slackened to γ(12) for f̂ against f. The
+ * sum of squares (γ(3)) and the square root (u) move l̂ by γ(2) relative
+ * more, slackened to PERP_L = γ(4).
+ */
+const PERP_F = gamma(12),
+  PERP_L = gamma(4);
+/**
+ * The clear-miss test before any square root: l̂ ≥ √l2·(1 − u), and |l| > R
+ * whenever l̂·(1 − PERP_L) > R + PERP_F·F with F ≥ |f|; squared, with the
+ * right side's roundings (F's four, the sum, the square) and the left's
+ * product counted as γ(8): l2·MISS_SCALE > fl((R + PERP_F·F)²).
+ */
+const MISS_SCALE = ((1 - PERP_L) * (1 - u)) ** 2 * (1 - gamma(8));
+/**
+ * Tier 1's gap bracket: when R − l̂ > GAP_MARGIN·ε_l, the exact
+ * (R − |l|)(R + |l|) is at least (1 − 1/GAP_MARGIN)² times the computed one,
+ * so A·g = 2√(A(R² − |l|²)) ≥ 2·sq·(1 − 1/GAP_MARGIN)·(1 − γ(6)) (sq =
+ * fl√(fl(fl(A(R − l̂))(R + l̂))): A's γ(3), two products, two sums and the
+ * root, halved by the root, slackened). Nearer tangency tier 2 brackets g
+ * itself.
+ */
+const GAP_MARGIN = 64;
+const GAP_LO = (1 - 1 / GAP_MARGIN) * (1 - gamma(6));
+/**
+ * A bound of non-negative terms evaluated in at most 15 roundings comes out at
+ * least (1 − γ(15)) times its exact value; multiplying by BOUND_UP ≥ 1/(1 −
+ * γ(15)) (the multiplication itself one more rounding) keeps it an upper bound.
+ */
+const BOUND_UP = 1 + gamma(17);
 /** Veltkamp's splitting constant 2^27 + 1: x = hi + lo with 26-bit halves whose products are exact. */
 const SPLIT = 134217729;
 
-/** Magnitudes where the relative bounds hold: no underflow or overflow in squares and products. */
-const tame = (x: number) => x === 0 || (Math.abs(x) > 1e-100 && Math.abs(x) < 1e100);
+/** Tier 1's clear-miss ε_l with F = (ff + 1)/2 ≥ |f̂| (AM–GM, |f̂|² ≤ ff(1 + γ(4))), and with F = √ff(1 + γ(3)) (the root's rounding too). */
+const PERP_F_CHEAP = PERP_F * (1 + gamma(4)) * 0.5,
+  PERP_F_ROOT = PERP_F * (1 + gamma(3));
+/** Tier 1's residual: Σŵᵢ² in three products and two sums, γ(3)/(1 − γ(3)) ≤ γ(4) of the computed S. */
+const P_SQUARES = gamma(4);
+/**
+ * Tier 1's residual: the counted εᵢ (|εᵢ| ≤ u(|pᵢ| + |ŵᵢ|)) through 2ŵ·ε, 2u·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|),
+ * and the correction 2ŵ·fl's own evaluation, γ(3)·2Σ|ŵᵢ||flᵢ| ≤ 2uγ(3)(1 + u)·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|);
+ * the magnitudes Σ|ŵᵢ||pᵢ| ≤ |t̂|·M and Σŵᵢ² ≤ S within γ(4).
+ */
+const P_EPS = (2 * u + 2 * u * gamma(3) * (1 + u)) * (1 + gamma(4));
+/** Tier 1's residual: the dropped (fl + ε)² ≤ 8u²(1 + u)²·Σ(pᵢ² + ŵᵢ²), Σpᵢ² ≤ t̂²Â(1 + γ(6)): within γ(8). */
+const P_SECOND = 8 * u * u * (1 + gamma(8));
+/** Tier 1's d·w: the dot product's γ(3) of Σ|dᵢŵᵢ| ≤ M(1 + u). */
+const DOT_SUM = gamma(3) * (1 + gamma(1));
+/** Tier 1's d·w: Σ|dᵢ|(|flᵢ| + |εᵢ|) ≤ 2u(1 + u)·(|t̂|A + M), the magnitudes within γ(4). */
+const DOT_EPS = 2 * u * (1 + u) * (1 + gamma(4));
+/** Tier 1's denominator 2(σ d̂·ŵ − errDot) + A·g rounded down: two roundings and the product, γ(4) with room for the factor's own. */
+const DEN_DOWN = 1 - gamma(4);
+/** Tier 2: the cross term 2ŵ·ŵl's own three products and two sums: γ(3)·2Σ|ŵᵢŵlᵢ|. */
+const CROSS_DD = 2 * gamma(3);
+/** Tier 2's P′/2 = ŵ·d: γ(3) of Σ|ŵᵢdᵢ|, and one u for the magnitudes' products: γ(4). */
+const DP_DOT = gamma(4);
+/** Tier 2's P′: the dropped ŵl·d and δ·d, their magnitudes' two roundings: 1 + γ(2). */
+const DP_LO = 1 + gamma(2);
+/** Tier 2's bracket on x: fl(1/A) within u, and the products and difference: γ(6). */
+const Q_RATIO = gamma(6);
+/** Tier 2: the exact A ≤ Â(1 + γ(3)). */
+const A_UP = 1 + gamma(3);
+/** Tier 2: δ = fl(−P̂·fl(1/P′)), two roundings: γ(2)|δ|. */
+const STEP_ROUND = gamma(2);
+/** One rounding up (a product of a bound with an exact quantity). */
+const ONE_UP = 1 + gamma(1);
+/** rel = ε_l/(R − l̂) in two roundings, rounded up. */
+const G2_UP = 1 + gamma(2);
+/**
+ * Tier 2's gap bracket: the computed g = 2·sq·fl(1/A) against 2√discQ/A: A's
+ * γ(3) under the root (halved, with the root's u: γ(3)), 1/A's and the
+ * product's: γ(5), slackened to γ(10) for discQ's own product.
+ */
+const GAP_DD = gamma(10);
 
-/** refine()'s inputs [t0, A, 1/A, gLo, gHi] and result [t, E], t NaN when uncertain (module scratch: no allocation per ray). */
-const RIN = new Float64Array(5);
+/** Per-root scratch: [t̂, σ, A·g lower bound] in, nothing allocated per ray. */
+const RIN = new Float64Array(8);
+/** A root's result: [t, E], t NaN when it could not be bounded. */
 const RT = new Float64Array(2);
 
 /**
- * One certified Newton step from t0 towards the root on side `side` (−1 the
- * smaller, +1 the larger), for the ray e + t d and the sphere (c, r), with the
- * gap between the roots g ∈ [gLo, gHi]. Writes t and its bound E to RT, or
- * NaN when it cannot certify.
+ * Tier 1's certificate for stable's root t̂ = RIN[0] on side σ = RIN[1] (−1 the
+ * smaller, +1 the larger) with A·g ≥ RIN[2]: returns E with |t̂ − t*| ≤ E for
+ * the exact root t*, or NaN when P′'s sign (the side) is not certain.
  */
-function refine(x: Float64Array, i: number, prim: Float64Array, j: number, side: number): void {
+function residualBound(x: Float64Array, i: number, prim: Float64Array, j: number): number {
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const cx = prim[j],
+    cy = prim[j + 1],
+    cz = prim[j + 2],
+    r = prim[j + 3];
+  const t = RIN[0],
+    side = RIN[1],
+    agLo = RIN[2];
+  // f = e − c exactly as fh + fl (Knuth's TwoSum).
+  const fhx = ox - cx,
+    fhy = oy - cy,
+    fhz = oz - cz;
+  let b = fhx - ox;
+  const flx = ox - (fhx - b) + (-cx - b);
+  b = fhy - oy;
+  const fly = oy - (fhy - b) + (-cy - b);
+  b = fhz - oz;
+  const flz = oz - (fhz - b) + (-cz - b);
+  // ŵ = fl(fh + fl(t̂d)): w = f + t̂d = ŵ + fl + ε with |εᵢ| ≤ u(|fl(t̂dᵢ)| + |ŵᵢ|).
+  const wx = fhx + t * dx,
+    wy = fhy + t * dy,
+    wz = fhz + t * dz;
+  const S = wx * wx + wy * wy + wz * wz;
+  const rr = r * r;
+  const Pm = S - rr;
+  const P = Pm + 2 * (wx * flx + wy * fly + wz * flz);
+  // P′/2 = d·w, from mᵢ = fl(dᵢŵᵢ).
+  const mx = dx * wx,
+    my = dy * wy,
+    mz = dz * wz;
+  const dot = mx + my + mz;
+  const M = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
+  const at = Math.abs(t);
+  const A = dx * dx + dy * dy + dz * dz;
+  // Σ|ŵᵢ||t̂dᵢ| ≤ |t̂|·M and Σŵᵢ² ≤ S, each within γ(4) (the products' and sums' roundings).
+  const WP = at * M,
+    WW = S;
+  // |P − P̂|: the squares' sum γ(3)/(1 − γ(3)) ≤ γ(4) of S; R²'s rounding u·rr; the
+  // subtraction u|Pm| and the last sum u|P̂|; the counted εᵢ through 2ŵ·ε, 2u·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|);
+  // the correction 2ŵ·fl's own evaluation, γ(3)·2Σ|ŵᵢ||flᵢ| ≤ 2uγ(3)·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|)(1 + u);
+  // and (fl + ε)² ≤ 8u²(1 + u)²·Σ(pᵢ² + ŵᵢ²), with Σpᵢ² ≤ t̂²Â(1 + γ(6)), all within γ(8).
+  const errP =
+    (P_SQUARES * S +
+      u * rr +
+      u * Math.abs(Pm) +
+      u * Math.abs(P) +
+      P_EPS * (WP + WW) +
+      P_SECOND * (at * at * A + WW) +
+      UNDERFLOW) *
+    BOUND_UP;
+  // |d·w − fl(Σmᵢ)| ≤ γ(3)·Σ|dᵢŵᵢ| + Σ|dᵢ|(|flᵢ| + |εᵢ|) ≤ γ(3)M(1 + γ(1)) + 2u(1 + u)(|t̂|A + M)(1 + γ(4)).
+  const errDot = (DOT_SUM * M + DOT_EPS * (at * A + M) + UNDERFLOW) * BOUND_UP;
+  // The side: σ·d·w > 0 puts t̂ on its root's side of the midpoint, so σP′ + A·g > 0.
+  const sd = side * dot;
+  if (!(sd > errDot)) return NaN;
+  // |x| = 2|P|/(σP′ + A·g), the denominator at least 2(σ·d̂·ŵ − errDot) + A·g (two roundings
+  // and the product, rounded down: γ(4)), the quotient's three roundings rounded up by BOUND_UP.
+  const den = (2 * (sd - errDot) + agLo) * DEN_DOWN;
+  return ((2 * (Math.abs(P) + errP)) / den) * BOUND_UP;
+}
+
+/**
+ * w's lo parts in tier 2: fl + pl + the TwoSum error, three numbers of at most
+ * u|fh|, u|p| and u|ŵ| summed in two roundings: within γ(2)·u·(|ŵ| + |fh| +
+ * |p|), slackened to γ(3).
+ */
+const WLO = u * gamma(3);
+/** P's eight lo terms summed in double in tier 2: seven additions, γ(7) of their magnitudes. */
+const LO_SUM = gamma(7);
+
+/**
+ * Tier 2: one Newton step from t0 = RIN[0] towards the root on side σ = RIN[1],
+ * with A = RIN[3], 1/A = RIN[4] and the gap between the roots g ∈ [RIN[5],
+ * RIN[6]]. Writes t and its bound E to RT, t NaN when it cannot bound it.
+ */
+function refine(x: Float64Array, i: number, prim: Float64Array, j: number): void {
   // Inputs from the arrays and from RIN, not as arguments: a call passing
   // doubles boxes each one (measured on the triangle's tier 2: half its cost).
   const ox = x[i],
@@ -66,12 +263,13 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number, side:
     cz = prim[j + 2],
     r = prim[j + 3];
   const t0 = RIN[0],
-    A = RIN[1],
-    invA = RIN[2],
-    gLo = RIN[3],
-    gHi = RIN[4];
+    side = RIN[1],
+    A = RIN[3],
+    invA = RIN[4],
+    gLo = RIN[5],
+    gHi = RIN[6];
   RT[0] = NaN;
-  if (!tame(t0)) return;
+  if (!(Math.abs(t0) > TAME_LO && Math.abs(t0) < TAME_HI)) return;
   // f = e − c exactly (TwoSum), d and R² split exactly.
   const fhx = ox - cx,
     fhy = oy - cy,
@@ -99,25 +297,27 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number, side:
   z = SPLIT * t0;
   const th = z - (z - t0),
     tl = t0 - th;
-  // w = f + t0·d per component, as wh + wl (wl within εw of the rest).
+  // w = f + t0·d per component, as wh + wl: fh + p by TwoSum, p = t0·dᵢ by TwoProduct
+  // (p + pl exact), and the lo parts fl + pl + the sum's error added in double
+  // (three roundings of numbers each within 2u²·(|w| + |fh| + |p|): WLO).
   let p = t0 * dx;
   let pl = tl * dxl - (p - th * dxh - tl * dxh - th * dxl);
   const wx = fhx + p;
   w = wx - fhx;
   const wxl = fhx - (wx - w) + (p - w) + flx + pl;
-  const ex = 2.01 * U2 * (Math.abs(wx) + Math.abs(fhx) + Math.abs(p)) + 1e-300;
+  const ex = WLO * (Math.abs(wx) + Math.abs(fhx) + Math.abs(p)) + UNDERFLOW;
   p = t0 * dy;
   pl = tl * dyl - (p - th * dyh - tl * dyh - th * dyl);
   const wy = fhy + p;
   w = wy - fhy;
   const wyl = fhy - (wy - w) + (p - w) + fly + pl;
-  const ey = 2.01 * U2 * (Math.abs(wy) + Math.abs(fhy) + Math.abs(p)) + 1e-300;
+  const ey = WLO * (Math.abs(wy) + Math.abs(fhy) + Math.abs(p)) + UNDERFLOW;
   p = t0 * dz;
   pl = tl * dzl - (p - th * dzh - tl * dzh - th * dzl);
   const wz = fhz + p;
   w = wz - fhz;
   const wzl = fhz - (wz - w) + (p - w) + flz + pl;
-  const ez = 2.01 * U2 * (Math.abs(wz) + Math.abs(fhz) + Math.abs(p)) + 1e-300;
+  const ez = WLO * (Math.abs(wz) + Math.abs(fhz) + Math.abs(p)) + UNDERFLOW;
   // P = |w|² − R²: the squares wh² by TwoProduct, their sum with R² by TwoSum, the rest in double.
   z = SPLIT * wx;
   let hh = z - (z - wx),
@@ -154,43 +354,63 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number, side:
     Math.abs(szl) +
     Math.abs(rrl) +
     Math.abs(cross);
+  // |P − P̂| (w = ŵ + ŵl + δ, |δᵢ| ≤ eᵢ): the last sum u|P̂|; the eight lo terms'
+  // sum, LO_SUM of their magnitudes; the cross term's own three products and two
+  // sums, γ(3)·2Σ|ŵᵢŵlᵢ|; 2ŵ·δ, dropped, at most 2Σ|ŵᵢ|eᵢ; and (ŵl + δ)², dropped,
+  // at most Σ(|ŵlᵢ| + eᵢ)².
+  const lx2 = Math.abs(wxl) + ex,
+    ly2 = Math.abs(wyl) + ey,
+    lz2 = Math.abs(wzl) + ez;
   const errP =
-    u * Math.abs(P) +
-    13 * u * lo +
-    2.02 * (Math.abs(wx) * ex + Math.abs(wy) * ey + Math.abs(wz) * ez) +
-    1.01 * (wxl * wxl + wyl * wyl + wzl * wzl + ex * ex + ey * ey + ez * ez) +
-    1e-300;
-  // P′ = 2 w·d in double.
+    (u * Math.abs(P) +
+      LO_SUM * lo +
+      CROSS_DD * (Math.abs(wx * wxl) + Math.abs(wy * wyl) + Math.abs(wz * wzl)) +
+      2 * (Math.abs(wx) * ex + Math.abs(wy) * ey + Math.abs(wz) * ez) +
+      (lx2 * lx2 + ly2 * ly2 + lz2 * lz2) +
+      UNDERFLOW) *
+    BOUND_UP;
+  // P′ = 2 w·d in double: γ(3) of Σ|ŵᵢdᵢ| for the dot product, and the lo parts and their errors through d.
   const dP = 2 * (wx * dx + wy * dy + wz * dz);
   const errDP =
-    2 *
-      (4.01 * u * (Math.abs(wx * dx) + Math.abs(wy * dy) + Math.abs(wz * dz)) +
-        1.01 * (Math.abs(wxl * dx) + Math.abs(wyl * dy) + Math.abs(wzl * dz)) +
-        1.01 * (ex * Math.abs(dx) + ey * Math.abs(dy) + ez * Math.abs(dz))) +
-    1e-300;
+    (2 *
+      (DP_DOT * (Math.abs(wx * dx) + Math.abs(wy * dy) + Math.abs(wz * dz)) +
+        DP_LO * (Math.abs(wxl * dx) + Math.abs(wyl * dy) + Math.abs(wzl * dz)) +
+        DP_LO * (ex * Math.abs(dx) + ey * Math.abs(dy) + ez * Math.abs(dz))) +
+      UNDERFLOW) *
+    BOUND_UP;
   // The start's side: P′ < 0 before the midpoint (the smaller root), > 0 after.
   if (!(side * dP > 4 * errDP)) return;
   const adP = Math.abs(dP);
   const dLo = adP - errDP;
   // x = t0 − root: P′/A = 2x − g (smaller root) or 2x + g (larger), so |x| ≤ bracket/2.
-  // (invA = fl(1/A) is within u of 1/A: the 6u margins cover it and the products.)
-  const qLo = dLo * invA * (1 - 6 * u),
-    qHi = (adP + errDP) * invA * (1 + 6 * u);
-  const xb = 0.5 * Math.max(Math.abs(qHi - gLo), Math.abs(gHi - qLo)) * K;
+  // (invA = fl(1/A) is within u of 1/A; with the products and the difference: γ(6).)
+  const qLo = dLo * invA * (1 - Q_RATIO),
+    qHi = (adP + errDP) * invA * (1 + Q_RATIO);
+  const xb = 0.5 * Math.max(Math.abs(qHi - gLo), Math.abs(gHi - qLo)) * BOUND_UP;
   if (!(4 * xb < gLo)) return;
-  // One division: δ = −P·(1/P′) (two roundings, counted as 2u|δ|), and 1/(|P′| − errP′)
+  // One division: δ = −P·(1/P′) (two roundings, counted as γ(2)|δ|), and 1/(|P′| − errP′)
   // ≤ |1/P′|(1 + u)/(1 − ε) ≤ |1/P′|(1 + 2ε + 2u) for ε = errP′/|P′| < ¼ (the side test above).
   const inv = 1 / dP;
   const delta = -P * inv;
+  // t = fl(t0 + δ) and its rounding error, exactly (TwoSum).
   const t = t0 + delta;
+  w = t - t0;
+  const tErr = t0 - (t - w) + (delta - w);
   const ainvLo = Math.abs(inv) * (1 + 2 * (errDP / adP) + 2 * u);
-  // Newton's own remainder A x²/P′, then P's and P′'s errors through the step.
+  // Newton's own remainder A x²/P′, then P's and P′'s errors through the step, δ's rounding,
+  // and the step's own rounding |tErr| (exact).
   const E =
-    ((A * xb * xb + errP + Math.abs(delta) * errDP) * ainvLo + 2 * u * Math.abs(delta) + u * Math.abs(t)) * K + 1e-290;
-  if (!(E <= 3 * u * (Math.abs(t) - E))) return;
+    ((A * A_UP * xb * xb + errP + Math.abs(delta) * errDP) * ainvLo + STEP_ROUND * Math.abs(delta)) *
+      BOUND_UP +
+    Math.abs(tErr) * ONE_UP +
+    UNDERFLOW;
   RT[0] = t + 0;
   RT[1] = E;
 }
+
+// Which tier decided, as the kernel records it per root.
+const TIER_DOUBLE = 0,
+  TIER_DD = 1;
 
 export function sphereRobust(
   rays: Float64Array,
@@ -200,7 +420,10 @@ export function sphereRobust(
   tMin: number,
   tMax: number,
   s?: SphereSteps,
+  maxUlps: number = DEFAULT_MAX_ULPS,
 ): number {
+  const accept = acceptFactor(checkMaxUlps(maxUlps));
+  const steps = s !== undefined;
   let hits = 0;
   for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
     const ox = rays[i],
@@ -221,92 +444,122 @@ export function sphereRobust(
     const h = dx * fx + dy * fy + dz * fz;
     const ff = fx * fx + fy * fy + fz * fz;
     const rr = r * r;
-    const C = ff - rr;
     const kk = h / A;
     const lx = fx - kk * dx,
       ly = fy - kk * dy,
       lz = fz - kk * dz;
     const l2 = lx * lx + ly * ly + lz * lz;
-    // Magnitudes where the relative bounds hold (underflow elsewhere errs by under
-    // 1e-300, far below R·γ(24)); else exact decides.
-    const scaled = A > 1e-100 && A < 1e100 && ff < 1e100 && rr > 1e-100 && rr < 1e100;
-    // A clear miss stops before the square roots: |l̂ − |l|| ≤ γ(24)(|f| + R) ≤ γ(24)(|f|² + 1 + R),
-    // and l2 > (R + that)²(1 + 8u) puts fl(√l2), hence |l|, beyond R. (An infinite input
-    // may stop here too: it is a miss either way; NaN compares false and goes on.)
-    const elCheap = G24 * (ff + 1 + r);
-    if (scaled && s === undefined && l2 > (r + elCheap) * (r + elCheap) * (1 + 8 * u)) {
+    // The inputs valid and tame at once: an infinite or NaN coordinate makes A, |f|²
+    // or R² infinite or NaN, and every comparison with NaN is false; r > 0 is the
+    // rest of validity. Outside, exact decides (and says invalid input misses).
+    const tame = A > TAME_LO && A < TAME_HI && ff < TAME_HI && rr > TAME_LO && rr < TAME_HI && r > 0;
+    // A clear miss stops before the square roots (|f| ≤ (|f|² + 1)/2 and |f|² ≤ ff(1 + γ(4))).
+    const elCheap = PERP_F_CHEAP * (ff + 1);
+    const reach = r + elCheap;
+    if (tame && !steps && l2 * MISS_SCALE > reach * reach) {
       out[k] = Infinity;
       continue;
     }
-    // Every input finite and r > 0 (the kernels' shared validity test; A > 0 is in `scaled`).
-    const inRange = scaled && validBits(ox, oy, oz, cx, cy, cz, r, A) === 1;
     let t = Infinity;
-    let toExact = !inRange;
+    let E = NaN;
+    let tier = TIER_DOUBLE;
+    let toExact = !tame;
     let t0 = NaN,
       t1 = NaN;
     let l = NaN,
       discQ = NaN;
-    if (inRange) {
+    if (tame) {
       l = Math.sqrt(l2);
       discQ = A * (r - l) * (r + l);
-      // |l|'s bound: the cheap one above when it certifies, else the tighter γ(24)(|f| + R).
-      let el = elCheap;
-      if (!(Math.abs(r - l) > el)) el = G24 * (Math.sqrt(ff) + r);
+      // ε_l: the cheap one above when it certifies, else with |f| itself.
+      let el = elCheap + PERP_L * l;
+      if (!(Math.abs(r - l) > el)) el = PERP_F_ROOT * Math.sqrt(ff) + PERP_L * l;
       if (!(Math.abs(r - l) > el)) toExact = true;
       else if (l < r) {
-        // Stable's roots, to start Newton from.
+        // Stable's roots: q = −(h + sign(h)√discQ) never cancels; the smaller root is one
+        // division (AC ≤ q², so C/q ≤ q/A when q > 0), the larger formed only when needed.
         const sq = Math.sqrt(discQ);
         const q = h >= 0 ? -(h + sq) : sq - h;
-        // AC ≤ q², so C/q ≤ q/A when q > 0 (h < 0) and the reverse when q < 0: the
-        // smaller root is one division; the larger is formed only when needed.
+        const C = ff - rr;
         const lo0 = (h >= 0 ? q / A : C / q) + 0;
-        // The gap between the roots, g = 2√((R − |l|)(R + |l|)/A) = 2√discQ/A for the
-        // exact |l|, bracketed by |l|'s bound: g moves by at most a factor 1 ± el/(R − |l|).
-        const invA = 1 / A;
-        const g = 2 * sq * invA; // two roundings more than 2√discQ/A: inside the 10u below
-        const rel = el / (r - l);
-        const gLo = g * (1 - rel) * (1 - 10 * u),
-          gHi = g * (1 + rel) * (1 + 10 * u);
-        // The smaller root first; the larger only when the smaller is before tMin (or for a trace).
+        // A·g from tier 1's bracket when R − l̂ clears GAP_MARGIN·ε_l, else 0 (then tier 1
+        // certifies nothing: its denominator would be σP′ alone; tier 2 brackets g itself).
+        const agLo = r - l > GAP_MARGIN * el ? 2 * sq * GAP_LO : 0;
         RIN[0] = lo0;
-        RIN[1] = A;
-        RIN[2] = invA;
-        RIN[3] = gLo;
-        RIN[4] = gHi;
-        refine(rays, i, spheres, j, -1);
-        const a0 = RT[0],
+        RIN[1] = -1;
+        RIN[2] = agLo;
+        let a0 = lo0;
+        let E0 = agLo > 0 ? residualBound(rays, i, spheres, j) : NaN;
+        let tier0 = TIER_DOUBLE;
+        // Refine the smaller root only when its tier-1 bound decides nothing.
+        if (!(E0 <= accept * (Math.abs(a0) - E0) || a0 + E0 < tMin || a0 - E0 > tMax)) {
+          prepRefine(A, sq, el, r, l);
+          RIN[0] = lo0;
+          RIN[1] = -1;
+          refine(rays, i, spheres, j);
+          a0 = RT[0];
           E0 = RT[1];
-        let a1 = NaN,
-          E1 = NaN;
-        const needHi = s !== undefined || a0 + E0 < tMin;
-        if (a0 === a0 && needHi) {
+          tier0 = TIER_DD;
+        }
+        t0 = a0;
+        tier = tier0;
+        if (a0 !== a0) toExact = true;
+        else if (a0 - E0 > tMax) {
+          // both roots beyond tMax: a miss
+        } else if (a0 + E0 < tMin || steps) {
+          // The larger root: needed when the smaller is before tMin (and shown by a trace).
           const hi0 = (h >= 0 ? C / q : q / A) + 0;
           RIN[0] = hi0;
-          refine(rays, i, spheres, j, 1);
-          a1 = RT[0];
-          E1 = RT[1];
+          RIN[1] = 1;
+          RIN[2] = agLo;
+          let a1 = hi0;
+          let E1 = agLo > 0 ? residualBound(rays, i, spheres, j) : NaN;
+          let tier1 = TIER_DOUBLE;
+          const need1 = a0 + E0 < tMin;
+          if (need1 && !(E1 <= accept * (Math.abs(a1) - E1) || a1 + E1 < tMin || a1 - E1 > tMax)) {
+            prepRefine(A, sq, el, r, l);
+            RIN[0] = hi0;
+            RIN[1] = 1;
+            refine(rays, i, spheres, j);
+            a1 = RT[0];
+            E1 = RT[1];
+            tier1 = TIER_DD;
+          }
+          t1 = a1 === a1 ? a1 : hi0;
+          if (need1) {
+            if (tier1 === TIER_DD) tier = TIER_DD;
+            if (a1 !== a1) toExact = true;
+            else if (a1 + E1 < tMin || a1 - E1 > tMax) {
+              // the larger root outside the range too: a miss
+            } else if (a1 - E1 > tMin && a1 + E1 < tMax && E1 <= accept * (Math.abs(a1) - E1)) {
+              t = a1;
+              E = E1;
+            } else toExact = true;
+          }
         }
-        if (a0 !== a0 || (needHi && a1 !== a1)) toExact = true;
-        else if (a0 - E0 >= tMin && a0 + E0 <= tMax) t = a0;
-        else if (a0 - E0 > tMax) t = Infinity;
-        else if (a0 + E0 < tMin) {
-          if (a1 - E1 >= tMin && a1 + E1 <= tMax) t = a1;
-          else if (!(a1 + E1 < tMin || a1 - E1 > tMax)) toExact = true;
-        } else toExact = true;
-        t0 = a0;
-        t1 = a1;
+        if (!toExact && t === Infinity && !(a0 + E0 < tMin) && !(a0 - E0 > tMax)) {
+          if (a0 - E0 > tMin && a0 + E0 < tMax && E0 <= accept * (Math.abs(a0) - E0)) {
+            t = a0;
+            E = E0;
+          } else toExact = true;
+        }
       }
       // else: certified miss, the line passes outside
     }
     if (toExact) {
-      // Tier 3: exact (fills the steps with exact's numbers).
+      // Tier 3: exact (fills the steps with exact's numbers); a correctly rounded t is
+      // within half an ulp of the root.
       t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
-      if (s !== undefined) s.decidedBy = 'exact';
-    } else if (s !== undefined) {
-      s.decidedBy = t0 === t0 ? 'double-double' : 'double';
+      if (steps) {
+        s.decidedBy = 'exact';
+        s.tBound = t === Infinity ? NaN : 0.5 * ulpOf(t);
+      }
+    } else if (steps) {
+      s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
+      s.tBound = t === Infinity ? NaN : E;
       s.A = A;
       s.B = 2 * h;
-      s.C = C;
+      s.C = ff - rr;
       s.discriminant = 4 * discQ;
       s.perpDistance = l;
       s.t0 = t0;
@@ -316,4 +569,32 @@ export function sphereRobust(
     if (t !== Infinity) hits++;
   }
   return hits;
+}
+
+/**
+ * Tier 2's inputs beside t0 and σ: A, 1/A and the gap's bracket. The gap
+ * g = 2√((R − |l|)(R + |l|)/A) moves by at most a factor 1 ± ε_l/(R − l̂) with
+ * |l|; the computed g = 2·sq·(1/A) carries γ(5) more (A's γ(3) under the root
+ * and 1/A's and the product's roundings), slackened to γ(10).
+ */
+function prepRefine(A: number, sq: number, el: number, r: number, l: number): void {
+  const invA = 1 / A;
+  const g = 2 * sq * invA;
+  const rel = (el / (r - l)) * G2_UP;
+  RIN[3] = A;
+  RIN[4] = invA;
+  RIN[5] = g * (1 - rel) * (1 - GAP_DD);
+  RIN[6] = g * (1 + rel) * (1 + GAP_DD);
+}
+
+/** The spacing of the doubles just above |t| (2⁻¹⁰⁷⁴ among the subnormals): one ulp of t. */
+export function ulpOf(t: number): number {
+  const a = Math.abs(t);
+  if (!(a < Infinity)) return NaN;
+  if (a < 2 ** -1022) return 2 ** -1074;
+  // 2^⌊log₂ a⌋, corrected for Math.log2's rounding at the binade's ends.
+  let p = 2 ** Math.floor(Math.log2(a));
+  if (p > a) p /= 2;
+  else if (2 * p <= a) p *= 2;
+  return p * 2 ** -52;
 }

@@ -1,9 +1,9 @@
 // robust triangle: the watertight method (Woop, Benthin and Wald 2013) with a
-// certified sign test on its edge functions, a compensated t, and the exact
-// reference when either cannot be certified. Error bounds in pbrt's γ(n)
-// vocabulary, u = 2⁻⁵³; every bound below is an upper bound on the distance to
-// the exact value computed from the given doubles (the derivations are in the
-// comments; tests/stability holds the method to them against `exact`).
+// certified sign test on its edge functions, t certified within maxUlps ulps
+// of exact's correctly rounded t (default 4), and the exact reference when
+// either cannot be certified. Error bounds in pbrt's γ(n) vocabulary (u =
+// 2⁻⁵³, γ(n) = n·u/(1 − n·u)); every bound below is an upper bound on the
+// distance to the exact value computed from the given doubles.
 //
 // Tier 1 (double, every ray): watertight's translation, permutation and shear.
 //   A sheared coordinate P̂x = fl(P̂kx − fl(Ŝx·P̂kz)) is within
@@ -16,52 +16,112 @@
 //   that clears its bound is exact's sign. Two certified opposite signs: a
 //   certain miss. Three certified equal signs: a certain hit of the plane
 //   inside the triangle (and det's sign, for culling, is certain too).
-// Tier 2 (hits): t. e1 = b − a and e2 = c − a are exact double-doubles
-//   (TwoSum); n = e1 × e2 is computed to ~106 bits (Dekker/Veltkamp
-//   TwoProduct) as n̂ + n_l, within 64u²(|p| + |q|) per component of the
-//   exact normal. From t₀ = (n̂·(a − e))/(n̂·d) one Newton step on the plane's
-//   residual f(t) = n·(e + t d − a), with e + t₀d − a formed error-free and
-//   f summed with TwoProduct/TwoSum (Ogita–Rump–Oishi's Dot2): f is linear, so
-//   the step lands on the root up to f's evaluation error over |n·d|. The
-//   normal's own error moves the plane by at most |δn·(p − a)|/|n·d| with p
-//   inside the triangle, so |p − a| ≤ max(|b − a|, |c − a|) per component. t is
-//   kept when the total bound E satisfies E ≤ 3u(|t| − E): then t is within 4
-//   ulps of exact's correctly rounded t. tMin and tMax must clear t by E.
+//   For such a hit, t in double (planeT1): the plane through a with the normal
+//   n̂ = ê1 × ê2 in double, t₀ = n̂·(a − e)/(n̂·d), its leading 26 bits t_h, and
+//   one Newton step on the residual n̂·(e + t_h d − a): with a − e exact
+//   (TwoSum) and d split in halves, t_h·d is two exact products, so the
+//   residual carries only roundings of the small vector e + t_h d − a; the
+//   residual is linear, so the step lands on the computed plane's root up to
+//   that evaluation error over |n̂·d|; the normal's own error moves the plane
+//   by at most |δn·(p − a)|/|n·d| with p inside the triangle. The step's
+//   rounding is known exactly (TwoSum).
+// Tier 2 (hits whose tier-1 bound is too wide): t. e1 = b − a and e2 = c − a
+//   are exact double-doubles (TwoSum); n = e1 × e2 is computed to ~106 bits
+//   (Dekker/Veltkamp TwoProduct) as n̂ + n_l. From t₀ one Newton step on the
+//   plane's residual with e + t₀d − a formed error-free and the residual
+//   summed with TwoProduct/TwoSum (Ogita–Rump–Oishi's Dot2).
 // Tier 3: exact (exact.ts) for the rest: rays through an edge or a vertex
 //   (a zero edge function is never certified), rays within the bounds of one,
 //   rays nearly parallel to the plane, slivers, t at tMin or tMax, vertices
-//   1e59 or more from e, |d| of 1e59 or more, and |n·d| ≤ 1e-100 (absolute
-//   slack terms in every bound cover underflow).
+//   1e59 or more from e, |d| of 1e59 or more, and |n·d| ≤ 1e-100.
 //
-// Stated bound: the verdict is exact's (closed triangle: the boundary hits),
-// t is within 4 ulps of exact's correctly rounded t; in a trace β, γ, α are
-// exact's, correctly rounded (within 2⁻⁵³, inside the 4·2⁻⁵³ target; the
-// kernels return t only). Consistent across shared edges because exact is.
+// Either tier's t is kept when its bound E satisfies E ≤ m·u·(|t| − E) for m
+// = maxUlps (robust.ts, acceptFactor: then exact's correctly rounded t is
+// within m ulps), and tMin and tMax clear t by E.
+//
+// Stated bound (tests/math/robust-certificates.test.ts, fuzz-triangles): the
+// verdict is exact's (closed triangle: the boundary hits); a hit's t is
+// within tBound of the exact t, tBound ≤ maxUlps ulps of t; in a trace β, γ,
+// α are exact's, correctly rounded (the kernels return t only). Consistent
+// across shared edges because exact is.
 
 import { bit } from './bits';
 import { triangleExactOne } from './exact';
+import { acceptFactor, checkMaxUlps, DEFAULT_MAX_ULPS, ulpOf } from './robust';
 import type { TriangleSteps } from './types';
 
 const u = 2 ** -53;
-/** 1/(1 − u)² and the rounding of the bound's own evaluation, with room. */
-const K1 = u * (1 + 8 * u);
-const K2 = 1 + 16 * u;
-const U2 = u * u;
+/** pbrt's γ(n): a chain of n roundings multiplies a value by at most 1 + γ(n). */
+const gamma = (n: number) => (n * u) / (1 - n * u);
+/** A sheared coordinate's bound u(…)/(1 − u)², with the bound's own roundings: u(1 + γ(8)). */
+const SHEAR_ERR = u * (1 + gamma(8));
+/**
+ * A bound of non-negative terms evaluated in at most 15 roundings comes out at
+ * least (1 − γ(15)) times its exact value; BOUND_UP ≥ 1/(1 − γ(15)), itself
+ * one more rounding, keeps it an upper bound.
+ */
+const BOUND_UP = 1 + gamma(17);
+/**
+ * Absolute slack for underflow: a rounding in the subnormal range errs by at
+ * most 2⁻¹⁰⁷⁵ instead of u relative; 64·2⁻¹⁰⁷⁴ covers the roundings of one
+ * bound (each term's underflow slack is carried through the products it
+ * enters: |n̂|·UNDERFLOW below).
+ */
+const UNDERFLOW = 64 * 2 ** -1074;
+/**
+ * Tier 1's edge functions in the subnormal range: a sheared coordinate errs
+ * by at most 2⁻¹⁰⁷⁴ more (EDGE_UNDERFLOW_P, 2⁻¹⁰²⁰ with room for the three
+ * roundings); an edge function by that times the coordinates' sum and the
+ * two roundings' 2⁻¹⁰⁷⁴ each (EDGE_UNDERFLOW, 2⁻⁹⁹⁰ with room).
+ */
+const EDGE_UNDERFLOW_P = 2 ** -1020,
+  EDGE_UNDERFLOW = 2 ** -990;
+/** Tier 2's and tier 1's magnitude limits: vertices within 1e59 of e and |d| < 1e59 (products of four stay finite). */
+const TRI_HUGE = 1e59;
+/** |n·d| must exceed this, and |t₀| stay below TAME_T, for the relative bounds (the division stays tame). */
+const DEN_MIN = 1e-100,
+  TAME_T = 1e100;
 
-/** Tier 2's result: t, or NaN when it cannot certify (module scratch, no allocation). */
-const T2 = new Float64Array(1);
+/** δ = fl(−f̂·fl(1/den)): two roundings, γ(2)|δ|. */
+const STEP_ROUND = gamma(2);
+/** One rounding up (a product of a bound with an exact quantity; |p − a| ≤ (1 + u)·max(|ê1ᵢ|, |ê2ᵢ|)). */
+const ONE_UP = 1 + gamma(1);
+/** Tier 2: ρ's error through (n̂ + n_l): |n_l| ≤ u|n̂| and the products' roundings: 1 + γ(2). */
+const RHO_THROUGH_N = 1 + gamma(2);
+
+/** Each tier's result: [t, E], t NaN when it cannot bound t (module scratch, no allocation). */
+const T2 = new Float64Array(2);
 
 /** Veltkamp's splitting constant 2^27 + 1: x = hi + lo with 26-bit halves whose products are exact. */
 const SPLIT = 134217729;
 
 /**
- * Tier 2: t where the ray meets the plane of a, b, c, certified within 4 ulps
- * of the exact t and clear of tMin and tMax; sets T2[0] to t, Infinity when t
- * is certainly outside [tMin, tMax], or NaN when uncertain. The error-free
+ * n̂ + n_l = e1 × e2 in tier 2 is within NORMAL_DD·(|p| + |q|) per component
+ * of the exact normal (p, q its two products): the correction c sums seven
+ * terms totalling at most 4u(|p| + |q|) (sl, pl − ql and four lo×hi
+ * products) in seven roundings, 4u·γ(7); the four lo×hi products' own
+ * roundings and the two dropped lo×lo products add 6u².
+ */
+const NORMAL_DD = 4 * u * gamma(7) + 6 * u * u;
+/** n̂·d against (n̂ + n_l)·d: γ(3) for the dot product, u for |n_l| ≤ u|n̂|, u for the magnitudes' own products: γ(5). */
+const DEN_DD = gamma(5);
+/** ρ's lo part in tier 2: three terms of at most u|ρ̂|, u|p|, u|q| summed in two roundings, γ(2)·u of their sum. */
+const RHO_LO = u * gamma(2);
+/**
+ * The residual f's evaluation in tier 2 (Dot2): seven lo terms totalling at
+ * most 4u·Σ|n̂ᵢρ̂ᵢ| + Σ|n̂ᵢρ_lᵢ| summed in six roundings (γ(6)), the two dot
+ * products inside them (γ(3) each), and the dropped n_l·ρ_l (u·Σ|n̂ᵢρ_lᵢ|).
+ */
+const F_NR = u * (4 * gamma(6) + gamma(3)) * (1 + gamma(3)),
+  F_NRL = gamma(6) + gamma(3) + u;
+
+/**
+ * Tier 2: t where the ray meets the plane of a, b, c, with its bound: sets
+ * T2 to [t, E], t NaN when it cannot bound it. The error-free
  * transformations (TwoSum, TwoProduct; robust.ts cites them) are written out here with every factor split once
  * (measured: with helper calls this function ran at half the speed).
  */
-function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin: number, tMax: number): void {
+function planeT(x: Float64Array, i: number, prim: Float64Array, j: number): void {
   T2[0] = NaN;
   // Read from the arrays here: a call passing 15 doubles would box each one (measured: half the cost of this tier).
   const ox = x[i],
@@ -108,11 +168,11 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const qz = az - oz;
   w = qz - az;
   const qzl = az - (qz - w) + (-oz - w);
-  // Magnitudes (checked by the caller): the vertices within 1e59 of e and |d|
-  // under 1e59, so products of up to four stay finite; an underflow errs by at
-  // most 2⁻¹⁰⁷⁴ per operation, which the 1e-300 slacks below cover (every later
-  // product carries them through the bounds explicitly), and |n·d| > 1e-100
-  // keeps the division tame.
+  // Magnitudes (checked by the caller): the vertices within TRI_HUGE of e and
+  // |d| under it, so products of up to four stay finite; an underflow errs by
+  // at most 2⁻¹⁰⁷⁴ per operation, which the UNDERFLOW slacks below cover (every
+  // later product carries them through the bounds explicitly), and |n·d| >
+  // DEN_MIN keeps the division tame.
   // Veltkamp splits of the edge components (hi: 26 bits, lo: the rest).
   z = SPLIT * e1x;
   const e1xh = z - (z - e1x),
@@ -133,7 +193,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const e2zh = z - (z - e2z),
     e2zs = e2z - e2zh;
   // n = e1 × e2 to ~106 bits: n̂ (rounded once) + nl, each component within
-  // 64u²(|p| + |q|) of the exact normal (p, q its two products).
+  // NORMAL_DD·(|p| + |q|) of the exact normal (p, q its two products).
   let p = e1y * e2z,
     q = e1z * e2y;
   let pl = e1ys * e2zs - (p - e1yh * e2zh - e1ys * e2zh - e1yh * e2zs);
@@ -145,7 +205,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const nx = sh + c;
   w = nx - sh;
   const nxl = sh - (nx - w) + (c - w);
-  const dnx = 64 * U2 * (Math.abs(p) + Math.abs(q)) + 1e-300;
+  const dnx = NORMAL_DD * (Math.abs(p) + Math.abs(q)) + UNDERFLOW;
   p = e1z * e2x;
   q = e1x * e2z;
   pl = e1zs * e2xs - (p - e1zh * e2xh - e1zs * e2xh - e1zh * e2xs);
@@ -157,7 +217,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const ny = sh + c;
   w = ny - sh;
   const nyl = sh - (ny - w) + (c - w);
-  const dny = 64 * U2 * (Math.abs(p) + Math.abs(q)) + 1e-300;
+  const dny = NORMAL_DD * (Math.abs(p) + Math.abs(q)) + UNDERFLOW;
   p = e1x * e2y;
   q = e1y * e2x;
   pl = e1xs * e2ys - (p - e1xh * e2yh - e1xs * e2yh - e1xh * e2ys);
@@ -169,16 +229,16 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const nz = sh + c;
   w = nz - sh;
   const nzl = sh - (nz - w) + (c - w);
-  const dnz = 64 * U2 * (Math.abs(p) + Math.abs(q)) + 1e-300;
+  const dnz = NORMAL_DD * (Math.abs(p) + Math.abs(q)) + UNDERFLOW;
   // n·d in double: within 4u·Σ|n̂ᵢdᵢ| of (n̂ + nl)·d (|nl| ≤ u|n̂| per component).
   const den = nx * dx + ny * dy + nz * dz;
-  const errDen = 4.001 * u * (Math.abs(nx * dx) + Math.abs(ny * dy) + Math.abs(nz * dz)) + 1e-300;
+  const errDen = DEN_DD * (Math.abs(nx * dx) + Math.abs(ny * dy) + Math.abs(nz * dz)) + UNDERFLOW;
   const aden = Math.abs(den);
-  if (!(aden > 4 * errDen) || !(aden > 1e-100)) return;
+  if (!(aden > 4 * errDen) || !(aden > DEN_MIN)) return;
   // One reciprocal serves t₀, the step and the bounds below.
   const inv = 1 / den;
   const t0 = (nx * qx + ny * qy + nz * qz) * inv;
-  if (!(Math.abs(t0) < 1e100)) return;
+  if (!(Math.abs(t0) < TAME_T)) return;
   // ρ = e + t₀d − a = t₀d − q, error-free but for one rounding of its lo part: ρ̂ + ρl.
   z = SPLIT * t0;
   const th = z - (z - t0),
@@ -191,7 +251,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const rx = p - qx;
   w = rx - p;
   const rxl = p - (rx - w) + (-qx - w) + pl - qxl;
-  const erx = 2.01 * U2 * (Math.abs(rx) + Math.abs(p) + Math.abs(qx)) + 1e-300;
+  const erx = RHO_LO * (Math.abs(rx) + Math.abs(p) + Math.abs(qx)) + UNDERFLOW;
   z = SPLIT * dy;
   hh = z - (z - dy);
   ll = dy - hh;
@@ -200,7 +260,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const ry = p - qy;
   w = ry - p;
   const ryl = p - (ry - w) + (-qy - w) + pl - qyl;
-  const ery = 2.01 * U2 * (Math.abs(ry) + Math.abs(p) + Math.abs(qy)) + 1e-300;
+  const ery = RHO_LO * (Math.abs(ry) + Math.abs(p) + Math.abs(qy)) + UNDERFLOW;
   z = SPLIT * dz;
   hh = z - (z - dz);
   ll = dz - hh;
@@ -209,7 +269,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const rz = p - qz;
   w = rz - p;
   const rzl = p - (rz - w) + (-qz - w) + pl - qzl;
-  const erz = 2.01 * U2 * (Math.abs(rz) + Math.abs(p) + Math.abs(qz)) + 1e-300;
+  const erz = RHO_LO * (Math.abs(rz) + Math.abs(p) + Math.abs(qz)) + UNDERFLOW;
   // f = (n̂ + nl)·(ρ̂ + ρl) (Ogita–Rump–Oishi's Dot2: the products n̂ᵢρ̂ᵢ and their
   // sum error-free, the lo terms in double).
   z = SPLIT * nx;
@@ -246,27 +306,144 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const anr = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
   const anrl = Math.abs(nx * rxl) + Math.abs(ny * ryl) + Math.abs(nz * rzl);
   const errF =
-    u * Math.abs(f) +
-    100 * U2 * anr +
-    16 * u * anrl +
-    1.02 * (Math.abs(nx) * erx + Math.abs(ny) * ery + Math.abs(nz) * erz) +
-    1e-300;
-  const delta = -f * inv; // two roundings: 2u|δ| below
+    (u * Math.abs(f) +
+      F_NR * anr +
+      F_NRL * anrl +
+      RHO_THROUGH_N * (Math.abs(nx) * erx + Math.abs(ny) * ery + Math.abs(nz) * erz) +
+      UNDERFLOW) *
+    BOUND_UP;
+  const delta = -f * inv; // two roundings: γ(2)|δ| below
+  // t = fl(t₀ + δ) and its rounding error, exactly (TwoSum).
   const t = t0 + delta;
+  w = t - t0;
+  const tErr = t0 - (t - w) + (delta - w);
   // 1/(|n·d| − errDen) ≤ |1/den|(1 + u)/(1 − ε) ≤ |1/den|(1 + 2ε + 2u), ε = errDen/|den| < ¼.
   const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
-  // |δ̂ − δ| (f's error and den's, over |n·d|), and the plane's own shift from δn.
-  const errDelta = (2 * u * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv) * K2;
+  // |δ̂ − δ| (f's error and den's, over |n·d|), and the plane's own shift from δn:
+  // |δn·(p − a)| with p inside the triangle, |p − a| ≤ max(|e1|, |e2|) per component.
+  const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
   const wx = Math.max(Math.abs(e1x), Math.abs(e2x)),
     wy = Math.max(Math.abs(e1y), Math.abs(e2y)),
     wz = Math.max(Math.abs(e1z), Math.abs(e2z));
-  const errPlane = (dnx * wx + dny * wy + dnz * wz) * (1 + 4 * u) * ainv;
-  const at = Math.abs(t);
-  const E = (u * at + errDelta + errPlane) * K2 + 1e-290;
-  if (!(E <= 3 * u * (at - E))) return;
-  if (t - E >= tMin && t + E <= tMax) T2[0] = t + 0;
-  else if (t + E < tMin || t - E > tMax) T2[0] = Infinity;
+  const errPlane = (dnx * wx + dny * wy + dnz * wz) * ainv;
+  T2[0] = t + 0;
+  T2[1] = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
 }
+
+/**
+ * The normal n̂ = fl(ê1 × ê2) in tier 1 is within NORMAL_1·(|p| + |q|) per
+ * component of the exact (b − a) × (c − a) (p, q the computed products):
+ * γ(2) for the two products and the difference, γ(2) for ê1, ê2 against the
+ * exact edges, and one u for |p| against the exact product: γ(5).
+ */
+const NORMAL_1 = gamma(5);
+/** n̂·d in double: γ(3) of Σ|n̂ᵢdᵢ| (three products, two sums), one more for the magnitudes' own products: γ(4). */
+const DEN_1 = gamma(4);
+/**
+ * The residual's evaluation in tier 1: ρᵢ = fl(fl(t_h·d_hᵢ − q_hᵢ) + fl(t_h·d_lᵢ − q_lᵢ))
+ * errs by u(|αᵢ| + |βᵢ| + |ρ̂ᵢ|) ≤ u(2 + u)|ρ̂ᵢ| + 2u|βᵢ|; with f̂ = fl(n̂·ρ̂)'s γ(3),
+ * RES_NR = γ(3) + 2u(1 + u), slackened to γ(6) for the magnitudes' roundings, of
+ * Σ|n̂ᵢρ̂ᵢ|. |βᵢ| ≤ (1 + u)(|t_h||d_lᵢ| + |q_lᵢ|) with |d_lᵢ| ≤ 2⁻²⁶|dᵢ| (the split's
+ * lo half) and |q_lᵢ| ≤ u|q_hᵢ| ≤ u(|t_h dᵢ| + |ρ̂ᵢ|)(1 + γ(2)): RES_ND = 2u(2⁻²⁶ + 2u)
+ * of |t_h|·Σ|n̂ᵢdᵢ| (and 2u² of Σ|n̂ᵢρ̂ᵢ|, inside RES_NR's slack).
+ */
+const RES_NR = gamma(6),
+  RES_ND = 2 * u * (2 ** -26 + 2 * u) * (1 + gamma(4));
+
+/**
+ * Tier 1's t for a certified hit: sets T2 to [t, E] (see the top of this
+ * file), t NaN when n̂·d's sign is not certain or the magnitudes are not tame.
+ */
+function planeT1(x: Float64Array, i: number, prim: Float64Array, j: number): void {
+  T2[0] = NaN;
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const ax = prim[j],
+    ay = prim[j + 1],
+    az = prim[j + 2];
+  // q = a − e exactly, as qh + ql (TwoSum).
+  const qx = ax - ox,
+    qy = ay - oy,
+    qz = az - oz;
+  let w = qx - ax;
+  const qxl = ax - (qx - w) + (-ox - w);
+  w = qy - ay;
+  const qyl = ay - (qy - w) + (-oy - w);
+  w = qz - az;
+  const qzl = az - (qz - w) + (-oz - w);
+  // n̂ = ê1 × ê2 in double.
+  const e1x = prim[j + 3] - ax,
+    e1y = prim[j + 4] - ay,
+    e1z = prim[j + 5] - az;
+  const e2x = prim[j + 6] - ax,
+    e2y = prim[j + 7] - ay,
+    e2z = prim[j + 8] - az;
+  const p1 = e1y * e2z,
+    q1 = e1z * e2y,
+    p2 = e1z * e2x,
+    q2 = e1x * e2z,
+    p3 = e1x * e2y,
+    q3 = e1y * e2x;
+  const nx = p1 - q1,
+    ny = p2 - q2,
+    nz = p3 - q3;
+  const mx = nx * dx,
+    my = ny * dy,
+    mz = nz * dz;
+  const den = mx + my + mz;
+  const ND = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
+  const errDen = DEN_1 * ND + UNDERFLOW;
+  const aden = Math.abs(den);
+  if (!(aden > 4 * errDen) || !(aden > DEN_MIN)) return;
+  const inv = 1 / den;
+  const t0 = (nx * qx + ny * qy + nz * qz) * inv;
+  if (!(Math.abs(t0) < TAME_T)) return;
+  // t_h: t₀'s leading 26 bits, and d's halves: t_h·d_hᵢ and t_h·d_lᵢ are exact.
+  let z = SPLIT * t0;
+  const th = z - (z - t0);
+  z = SPLIT * dx;
+  const dxh = z - (z - dx);
+  z = SPLIT * dy;
+  const dyh = z - (z - dy);
+  z = SPLIT * dz;
+  const dzh = z - (z - dz);
+  const rx = th * dxh - qx + (th * (dx - dxh) - qxl),
+    ry = th * dyh - qy + (th * (dy - dyh) - qyl),
+    rz = th * dzh - qz + (th * (dz - dzh) - qzl);
+  const f1 = nx * rx,
+    f2 = ny * ry,
+    f3 = nz * rz;
+  const f = f1 + f2 + f3;
+  const NR = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
+  const an = Math.abs(nx) + Math.abs(ny) + Math.abs(nz);
+  const ath = Math.abs(th);
+  const errF = (RES_NR * NR + RES_ND * ath * ND) * BOUND_UP + UNDERFLOW * (1 + an);
+  // One Newton step: the residual is linear, δ = −f̂/den up to f's and den's errors.
+  const delta = -f * inv;
+  const t = th + delta;
+  w = t - th;
+  const tErr = th - (t - w) + (delta - w);
+  const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
+  const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
+  // The plane's shift from δn: |δn·(p − a)| with p inside the triangle.
+  const errPlane =
+    NORMAL_1 *
+    ((Math.abs(p1) + Math.abs(q1)) * Math.max(Math.abs(e1x), Math.abs(e2x)) +
+      (Math.abs(p2) + Math.abs(q2)) * Math.max(Math.abs(e1y), Math.abs(e2y)) +
+      (Math.abs(p3) + Math.abs(q3)) * Math.max(Math.abs(e1z), Math.abs(e2z))) *
+    ONE_UP *
+    ainv;
+  T2[0] = t + 0;
+  T2[1] = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
+}
+
+// Which tier decided.
+const TIER_DOUBLE = 0,
+  TIER_DD = 1;
 
 /** Ray k against triangle k for k < n, robust: t in [tMin, tMax] or +Infinity (see the top of this file). */
 export function triangleRobust(
@@ -278,7 +455,9 @@ export function triangleRobust(
   tMax: number,
   cull: boolean,
   s?: TriangleSteps,
+  maxUlps: number = DEFAULT_MAX_ULPS,
 ): number {
+  const accept = acceptFactor(checkMaxUlps(maxUlps));
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
     const ox = rays[ri],
@@ -338,46 +517,60 @@ export function triangleRobust(
     const V = Ax * Cy - Ay * Cx;
     const W = Bx * Ay - By * Ax;
     // One bound for all three edge functions, from the vertices' sums
-    // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0. The 1e-307 and
-    // 1e-300 cover underflow (each rounding then errs by at most 2⁻¹⁰⁷⁵).
+    // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0, with the
+    // underflow slacks EDGE_UNDERFLOW_P and EDGE_UNDERFLOW.
     const nS = Math.abs(Ax) + Math.abs(Ay) + Math.abs(Bx) + Math.abs(By) + Math.abs(Cx) + Math.abs(Cy);
     // Σ|vertex − e| over the nine translated coordinates, kz counted once more in ES.
     const zS = Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz);
     const M0 = Math.abs(Akx) + Math.abs(Aky) + Math.abs(Bkx) + Math.abs(Bky) + Math.abs(Ckx) + Math.abs(Cky) + zS;
-    const ES = K1 * (nS + M0 + 2 * zS) + 1e-307;
-    const err0 = K2 * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + 1e-300;
+    const ES = SHEAR_ERR * (nS + M0 + 2 * zS) + EDGE_UNDERFLOW_P;
+    const err0 = BOUND_UP * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + EDGE_UNDERFLOW;
     // Certain signs: |Û|(1 − u) > err0, i.e. |U| itself clears the bound (NaN or ∞: never certain).
     const lim = err0 * (1 + 2 * u);
     const pos = bit(U > lim) | (bit(V > lim) << 1) | (bit(W > lim) << 2);
     const neg = bit(U < -lim) | (bit(V < -lim) << 1) | (bit(W < -lim) << 2);
     let tk = Infinity;
-    let tier2 = NaN;
+    let E = NaN;
+    let tier = TIER_DOUBLE;
     let certain = false;
     if (pos !== 0 && neg !== 0) {
       certain = true; // two edges disagree: the ray passes outside
     } else if (pos === 7 || neg === 7) {
       if (cull && neg === 7)
         certain = true; // back face, culled
-      else {
-        // Tier 2 wants the vertices within 1e59 of e and |d| under 1e59 (sums; NaN fails):
-        // products of up to four such stay finite. (The translation itself is exact in tier 2.)
-        if (M0 < 1e59 && adx + ady + adz < 1e59) planeT(rays, ri, tris, pj, tMin, tMax);
-        else T2[0] = NaN;
-        tier2 = T2[0];
-        if (tier2 === tier2) {
+      else if (M0 < TRI_HUGE && adx + ady + adz < TRI_HUGE) {
+        // Tiers 1 and 2 want the vertices within TRI_HUGE of e and |d| under it (sums;
+        // NaN fails): products of up to four such stay finite.
+        planeT1(rays, ri, tris, pj);
+        let t = T2[0],
+          e = T2[1];
+        if (!(e <= accept * (Math.abs(t) - e) || t + e < tMin || t - e > tMax)) {
+          planeT(rays, ri, tris, pj);
+          t = T2[0];
+          e = T2[1];
+          tier = TIER_DD;
+        }
+        if (t + e < tMin || t - e > tMax) certain = true; // the plane is met outside [tMin, tMax]
+        else if (t - e > tMin && t + e < tMax && e <= accept * (Math.abs(t) - e)) {
           certain = true;
-          tk = tier2;
+          tk = t;
+          E = e;
         }
       }
     }
     if (!certain) {
       tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (s !== undefined) s.decidedBy = 'exact';
+      if (s !== undefined) {
+        s.decidedBy = 'exact';
+        // a correctly rounded t is within half an ulp of the exact one
+        s.tBound = tk === Infinity ? NaN : 0.5 * ulpOf(tk);
+      }
     } else if (s !== undefined) {
       // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
       triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (tier2 === tier2 && tier2 !== Infinity) s.tPlane = tier2;
-      s.decidedBy = tier2 === tier2 ? 'double-double' : 'double';
+      if (tk !== Infinity) s.tPlane = tk;
+      s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
+      s.tBound = tk === Infinity ? NaN : E;
     }
     out[m] = tk;
     if (tk !== Infinity) hits++;

@@ -12,7 +12,7 @@ import {
   triangleMollerTrumbore32,
   triangleWatertight32,
 } from './float32';
-import { sphereRobust } from './robust';
+import { checkMaxUlps, DEFAULT_MAX_ULPS, sphereRobust, ulpOf } from './robust';
 import { triangleRobust } from './robustTriangle';
 import { sphereStable, sphereTextbook } from './sphere';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
@@ -117,6 +117,8 @@ export function createSphereTrace(): SphereTrace {
     normal: nanVec(),
     invalid: undefined,
     decidedBy: undefined,
+    tBound: NaN,
+    tBoundUlps: NaN,
   };
 }
 
@@ -151,6 +153,8 @@ export function createTriangleTrace(): TriangleTrace {
     normal: nanVec(),
     invalid: undefined,
     decidedBy: undefined,
+    tBound: NaN,
+    tBoundUlps: NaN,
   };
 }
 
@@ -167,6 +171,7 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
   out.normal.x = out.normal.y = out.normal.z = NaN;
   out.invalid = invalid;
   out.decidedBy = undefined;
+  out.tBound = out.tBoundUlps = NaN;
   return out;
 }
 
@@ -184,6 +189,7 @@ function unavailable(method: string, precision: string, known: readonly string[]
 export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {}, out?: SphereTrace): SphereTrace {
   const method = options.method ?? 'stable';
   const precision = options.precision ?? 'float64';
+  const maxUlps = options.maxUlps === undefined ? DEFAULT_MAX_ULPS : checkMaxUlps(options.maxUlps);
   const trace = out ?? createSphereTrace();
   const f32 = precision === 'float32';
   const core = (f32 ? SPHERE_CORES_32 : SPHERE_CORES)[method];
@@ -229,12 +235,17 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
     trace.invalid = REASONS[code];
     return trace;
   }
-  core(RAY, PRIM, T, 1, range[0], range[1], trace);
+  if (core === sphereRobust) sphereRobust(RAY, PRIM, T, 1, range[0], range[1], trace, maxUlps);
+  else core(RAY, PRIM, T, 1, range[0], range[1], trace);
   const t = T[0];
   trace.originInside = trace.C < 0;
-  if (t === Infinity) return trace;
+  if (t === Infinity) {
+    trace.tBound = NaN;
+    return trace;
+  }
   trace.hit = true;
   trace.t = t;
+  trace.tBoundUlps = trace.tBound / ulpOf(t);
   trace.root = t === trace.t0 ? 0 : 1;
   const p = trace.point;
   p.x = e.x + t * d.x;
@@ -257,6 +268,7 @@ function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Pr
   out.normal.x = out.normal.y = out.normal.z = NaN;
   out.invalid = invalid;
   out.decidedBy = undefined;
+  out.tBound = out.tBoundUlps = NaN;
   return out;
 }
 
@@ -273,6 +285,7 @@ export function traceTriangle(
 ): TriangleTrace {
   const method = options.method ?? 'watertight';
   const precision = options.precision ?? 'float64';
+  const maxUlps = options.maxUlps === undefined ? DEFAULT_MAX_ULPS : checkMaxUlps(options.maxUlps);
   const trace = out ?? createTriangleTrace();
   const f32 = precision === 'float32';
   const core = (f32 ? TRIANGLE_CORES_32 : TRIANGLE_CORES)[method];
@@ -339,11 +352,16 @@ export function traceTriangle(
   trace.normal.z = nz / nl;
   const cull = options.cullBackfaces === true;
   fillPrim(e, d, a, b, c);
-  core(RAY, PRIM, T, 1, range[0], range[1], cull, trace);
+  if (core === triangleRobust) triangleRobust(RAY, PRIM, T, 1, range[0], range[1], cull, trace, maxUlps);
+  else core(RAY, PRIM, T, 1, range[0], range[1], cull, trace);
   const t = T[0];
-  if (t === Infinity) return trace;
+  if (t === Infinity) {
+    trace.tBound = NaN;
+    return trace;
+  }
   trace.hit = true;
   trace.t = t;
+  trace.tBoundUlps = trace.tBound / ulpOf(t);
   trace.point.x = e.x + t * d.x;
   trace.point.y = e.y + t * d.y;
   trace.point.z = e.z + t * d.z;

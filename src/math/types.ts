@@ -31,6 +31,12 @@ export interface TraceOptions {
   /** Hits count for t in [tMin, tMax]; defaults 0 and +∞. */
   tMin?: number;
   tMax?: number;
+  /**
+   * robust only: t is certified within maxUlps ulps of the correctly rounded
+   * exact t (default 4; any number ≥ 1, ∞ included; else a RangeError). Other
+   * methods ignore it.
+   */
+  maxUlps?: number;
 }
 
 export interface SphereOptions extends TraceOptions {
@@ -78,8 +84,12 @@ export interface SphereTrace {
   normal: Vec3;
   /** Why the input could not be traced; undefined for valid input. */
   invalid: string | undefined;
-  /** robust: the tier that decided (double: stable's certified verdict; double-double: a certified Newton step; exact). */
+  /** robust: the tier that decided (double: stable's certified verdict and t; double-double: a certified Newton step; exact). */
   decidedBy: RobustTier | undefined;
+  /** robust: the certified bound E of the hit, |t − t_exact| ≤ E (t_exact the exact root); NaN for other methods and misses. */
+  tBound: number;
+  /** robust: tBound in ulps of t (E divided by the spacing of the doubles above |t|); NaN for other methods and misses. */
+  tBoundUlps: number;
 }
 
 /** Everything one ray–triangle test computed, as the method evaluated it. */
@@ -127,8 +137,12 @@ export interface TriangleTrace {
   normal: Vec3;
   /** Why the input could not be traced; undefined for valid input. */
   invalid: string | undefined;
-  /** robust: the tier that decided (double: certified edge signs; double-double: a certified compensated t; exact). */
+  /** robust: the tier that decided (double: certified edge signs and t; double-double: a certified compensated t; exact). */
   decidedBy: RobustTier | undefined;
+  /** robust: the certified bound E of the hit, |t − t_exact| ≤ E; NaN for other methods and misses. */
+  tBound: number;
+  /** robust: tBound in ulps of t; NaN for other methods and misses. */
+  tBoundUlps: number;
 }
 
 /** Intermediates a sphere method writes when given them (the page's numbers). */
@@ -141,6 +155,8 @@ export interface SphereSteps {
   t1: number;
   perpDistance: number;
   decidedBy?: RobustTier;
+  /** robust: the certified bound of the hit's t (NaN on a miss). */
+  tBound?: number;
 }
 
 /** Intermediates a triangle method writes when given them. */
@@ -166,4 +182,6 @@ export interface TriangleSteps {
   l: number;
   M: number;
   decidedBy?: RobustTier;
+  /** robust: the certified bound of the hit's t (NaN on a miss). */
+  tBound?: number;
 }
