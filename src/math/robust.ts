@@ -37,6 +37,7 @@
 // verdict is exact's on every input; a hit's t is within tBound of the exact
 // root, and tBound ≤ maxUlps ulps of t.
 
+import { bit } from './bits';
 import { sphereExactOne } from './exact';
 import type { SphereSteps } from './types';
 
@@ -90,13 +91,6 @@ const UNDERFLOW = 64 * 2 ** -1074;
  */
 const PERP_F = gamma(12),
   PERP_L = gamma(4);
-/**
- * The clear-miss test before any square root: l̂ ≥ √l2·(1 − u), and |l| > R
- * whenever l̂·(1 − PERP_L) > R + PERP_F·F with F ≥ |f|; squared, with the
- * right side's roundings (F's four, the sum, the square) and the left's
- * product counted as γ(8): l2·MISS_SCALE > fl((R + PERP_F·F)²).
- */
-const MISS_SCALE = ((1 - PERP_L) * (1 - u)) ** 2 * (1 - gamma(8));
 /**
  * Tier 1's gap bracket: when R − l̂ > GAP_MARGIN·ε_l, the exact
  * (R − |l|)(R + |l|) is at least (1 − 1/GAP_MARGIN)² times the computed one,
@@ -158,82 +152,10 @@ const G2_UP = 1 + gamma(2);
  */
 const GAP_DD = gamma(10);
 
-/** Per-root scratch: [t̂, σ, A·g lower bound] in, nothing allocated per ray. */
+/** Tier 2's inputs: [t0, σ, –, A, 1/A, gLo, gHi] (module scratch, nothing allocated per ray). */
 const RIN = new Float64Array(8);
 /** A root's result: [t, E], t NaN when it could not be bounded. */
 const RT = new Float64Array(2);
-
-/**
- * Tier 1's certificate for stable's root t̂ = RIN[0] on side σ = RIN[1] (−1 the
- * smaller, +1 the larger) with A·g ≥ RIN[2]: returns E with |t̂ − t*| ≤ E for
- * the exact root t*, or NaN when P′'s sign (the side) is not certain.
- */
-function residualBound(x: Float64Array, i: number, prim: Float64Array, j: number): number {
-  const ox = x[i],
-    oy = x[i + 1],
-    oz = x[i + 2],
-    dx = x[i + 3],
-    dy = x[i + 4],
-    dz = x[i + 5];
-  const cx = prim[j],
-    cy = prim[j + 1],
-    cz = prim[j + 2],
-    r = prim[j + 3];
-  const t = RIN[0],
-    side = RIN[1],
-    agLo = RIN[2];
-  // f = e − c exactly as fh + fl (Knuth's TwoSum).
-  const fhx = ox - cx,
-    fhy = oy - cy,
-    fhz = oz - cz;
-  let b = fhx - ox;
-  const flx = ox - (fhx - b) + (-cx - b);
-  b = fhy - oy;
-  const fly = oy - (fhy - b) + (-cy - b);
-  b = fhz - oz;
-  const flz = oz - (fhz - b) + (-cz - b);
-  // ŵ = fl(fh + fl(t̂d)): w = f + t̂d = ŵ + fl + ε with |εᵢ| ≤ u(|fl(t̂dᵢ)| + |ŵᵢ|).
-  const wx = fhx + t * dx,
-    wy = fhy + t * dy,
-    wz = fhz + t * dz;
-  const S = wx * wx + wy * wy + wz * wz;
-  const rr = r * r;
-  const Pm = S - rr;
-  const P = Pm + 2 * (wx * flx + wy * fly + wz * flz);
-  // P′/2 = d·w, from mᵢ = fl(dᵢŵᵢ).
-  const mx = dx * wx,
-    my = dy * wy,
-    mz = dz * wz;
-  const dot = mx + my + mz;
-  const M = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
-  const at = Math.abs(t);
-  const A = dx * dx + dy * dy + dz * dz;
-  // Σ|ŵᵢ||t̂dᵢ| ≤ |t̂|·M and Σŵᵢ² ≤ S, each within γ(4) (the products' and sums' roundings).
-  const WP = at * M,
-    WW = S;
-  // |P − P̂|: the squares' sum γ(3)/(1 − γ(3)) ≤ γ(4) of S; R²'s rounding u·rr; the
-  // subtraction u|Pm| and the last sum u|P̂|; the counted εᵢ through 2ŵ·ε, 2u·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|);
-  // the correction 2ŵ·fl's own evaluation, γ(3)·2Σ|ŵᵢ||flᵢ| ≤ 2uγ(3)·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|)(1 + u);
-  // and (fl + ε)² ≤ 8u²(1 + u)²·Σ(pᵢ² + ŵᵢ²), with Σpᵢ² ≤ t̂²Â(1 + γ(6)), all within γ(8).
-  const errP =
-    (P_SQUARES * S +
-      u * rr +
-      u * Math.abs(Pm) +
-      u * Math.abs(P) +
-      P_EPS * (WP + WW) +
-      P_SECOND * (at * at * A + WW) +
-      UNDERFLOW) *
-    BOUND_UP;
-  // |d·w − fl(Σmᵢ)| ≤ γ(3)·Σ|dᵢŵᵢ| + Σ|dᵢ|(|flᵢ| + |εᵢ|) ≤ γ(3)M(1 + γ(1)) + 2u(1 + u)(|t̂|A + M)(1 + γ(4)).
-  const errDot = (DOT_SUM * M + DOT_EPS * (at * A + M) + UNDERFLOW) * BOUND_UP;
-  // The side: σ·d·w > 0 puts t̂ on its root's side of the midpoint, so σP′ + A·g > 0.
-  const sd = side * dot;
-  if (!(sd > errDot)) return NaN;
-  // |x| = 2|P|/(σP′ + A·g), the denominator at least 2(σ·d̂·ŵ − errDot) + A·g (two roundings
-  // and the product, rounded down: γ(4)), the quotient's three roundings rounded up by BOUND_UP.
-  const den = (2 * (sd - errDot) + agLo) * DEN_DOWN;
-  return ((2 * (Math.abs(P) + errP)) / den) * BOUND_UP;
-}
 
 /**
  * w's lo parts in tier 2: fl + pl + the TwoSum error, three numbers of at most
@@ -412,6 +334,26 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number): void
 const TIER_DOUBLE = 0,
   TIER_DD = 1;
 
+/**
+ * The division-free clear-miss filter: v = A·f − h·d = A·l, and v̂ᵢ =
+ * fl(fl(Â f̂ᵢ) − fl(ĥ dᵢ)) is within γ(5)(A|f̂ᵢ| + H|dᵢ|) + u|v̂ᵢ| of vᵢ (Â's γ(3)
+ * and f̂'s u, ĥ's γ(4), each product's rounding; H = Σ|dᵢf̂ᵢ| ≤ |d||f̂|), so |v̂ −
+ * v| ≤ PERP_V·A|f̂| + u|v̂| with PERP_V = 2γ(5). |l| > R is then certain when
+ * |v̂|(1 − u) > A(R + PERP_V·F), F ≥ |f̂|; squared, Q = fl(Σv̂ᵢ²) ≥ |v̂|²(1 −
+ * γ(3)), A ≤ Â(1 + γ(3)), and the right side's and the left's roundings (F's
+ * four, the sum, two products, the square): Q·V_MISS_SCALE > fl((Â(R +
+ * PERP_V·F))²).
+ */
+const PERP_V = 2 * gamma(5);
+const V_MISS_SCALE = ((1 - u) ** 2 * (1 - gamma(3)) * (1 - gamma(10))) / (1 + gamma(3)) ** 2;
+/** F = (ff + 1)/2·(1 + γ(4)) ≥ |f̂| (AM–GM and |f̂|² ≤ ff(1 + γ(4))), times PERP_V. */
+const PERP_V_CHEAP = PERP_V * (1 + gamma(4)) * 0.5;
+/** Rays per block: the filter's survivors are listed, then decided one by one. */
+const BLOCK = 256;
+const SURVIVORS = new Int32Array(BLOCK);
+/** The kernel's parameters for sphereOne: [tMin, tMax, acceptance factor] (doubles passed as arguments would be boxed). */
+const PARAMS = new Float64Array(3);
+
 export function sphereRobust(
   rays: Float64Array,
   spheres: Float64Array,
@@ -422,153 +364,187 @@ export function sphereRobust(
   s?: SphereSteps,
   maxUlps: number = DEFAULT_MAX_ULPS,
 ): number {
-  const accept = acceptFactor(checkMaxUlps(maxUlps));
-  const steps = s !== undefined;
+  PARAMS[0] = tMin;
+  PARAMS[1] = tMax;
+  PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
+  // A trace (steps) runs the full path, the filter skipped.
+  const all = s !== undefined ? 1 : 0;
   let hits = 0;
-  for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
-    const ox = rays[i],
-      oy = rays[i + 1],
-      oz = rays[i + 2];
-    const dx = rays[i + 3],
-      dy = rays[i + 4],
-      dz = rays[i + 5];
-    const cx = spheres[j],
-      cy = spheres[j + 1],
-      cz = spheres[j + 2],
-      r = spheres[j + 3];
-    // Tier 1: stable in double.
-    const fx = ox - cx,
-      fy = oy - cy,
-      fz = oz - cz;
-    const A = dx * dx + dy * dy + dz * dz;
-    const h = dx * fx + dy * fy + dz * fz;
-    const ff = fx * fx + fy * fy + fz * fz;
-    const rr = r * r;
+  for (let base = 0; base < n; base += BLOCK) {
+    const end = Math.min(n, base + BLOCK);
+    let count = 0;
+    // Pass 1, branch-free: a ray survives unless its line certainly passes outside
+    // (NaN or ∞ inputs compare false and survive, for sphereOne to reject).
+    for (let k = base, i = 6 * base, j = 4 * base; k < end; k++, i += 6, j += 4) {
+      const dx = rays[i + 3],
+        dy = rays[i + 4],
+        dz = rays[i + 5];
+      const fx = rays[i] - spheres[j],
+        fy = rays[i + 1] - spheres[j + 1],
+        fz = rays[i + 2] - spheres[j + 2];
+      const r = spheres[j + 3];
+      const A = dx * dx + dy * dy + dz * dz;
+      const h = dx * fx + dy * fy + dz * fz;
+      const ff = fx * fx + fy * fy + fz * fz;
+      const vx = A * fx - h * dx,
+        vy = A * fy - h * dy,
+        vz = A * fz - h * dz;
+      const Q = vx * vx + vy * vy + vz * vz;
+      const reach = A * (r + PERP_V_CHEAP * (ff + 1));
+      out[k] = Infinity;
+      SURVIVORS[count] = k;
+      count += bit(!(Q * V_MISS_SCALE > reach * reach)) | all;
+    }
+    // Pass 2: the survivors, where branches predict well (most are hits).
+    for (let c = 0; c < count; c++) hits += sphereOne(rays, spheres, out, SURVIVORS[c], s);
+  }
+  return hits;
+}
+
+/** Ray k against sphere k, robust (tiers 1–3 above), with PARAMS; writes out[k] and returns 1 for a hit. */
+function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array, k: number, s?: SphereSteps): number {
+  const i = 6 * k,
+    j = 4 * k;
+  const tMin = PARAMS[0],
+    tMax = PARAMS[1],
+    accept = PARAMS[2];
+  const steps = s !== undefined;
+  const dx = rays[i + 3],
+    dy = rays[i + 4],
+    dz = rays[i + 5];
+  const r = spheres[j + 3];
+  const fx = rays[i] - spheres[j],
+    fy = rays[i + 1] - spheres[j + 1],
+    fz = rays[i + 2] - spheres[j + 2];
+  const A = dx * dx + dy * dy + dz * dz;
+  const h = dx * fx + dy * fy + dz * fz;
+  const ff = fx * fx + fy * fy + fz * fz;
+  const rr = r * r;
+  // The inputs valid and tame at once: an infinite or NaN coordinate makes A, |f|²
+  // or R² infinite or NaN, and every comparison with NaN is false; r > 0 is the
+  // rest of validity. Outside, exact decides (and says invalid input misses).
+  const tame = A > TAME_LO && A < TAME_HI && ff < TAME_HI && rr > TAME_LO && rr < TAME_HI && r > 0;
+  let t = Infinity;
+  let E = NaN;
+  let tier = TIER_DOUBLE;
+  let toExact = !tame;
+  let t0 = NaN,
+    t1 = NaN;
+  let l = NaN,
+    discQ = NaN;
+  if (tame) {
     const kk = h / A;
     const lx = fx - kk * dx,
       ly = fy - kk * dy,
       lz = fz - kk * dz;
-    const l2 = lx * lx + ly * ly + lz * lz;
-    // The inputs valid and tame at once: an infinite or NaN coordinate makes A, |f|²
-    // or R² infinite or NaN, and every comparison with NaN is false; r > 0 is the
-    // rest of validity. Outside, exact decides (and says invalid input misses).
-    const tame = A > TAME_LO && A < TAME_HI && ff < TAME_HI && rr > TAME_LO && rr < TAME_HI && r > 0;
-    // A clear miss stops before the square roots (|f| ≤ (|f|² + 1)/2 and |f|² ≤ ff(1 + γ(4))).
-    const elCheap = PERP_F_CHEAP * (ff + 1);
-    const reach = r + elCheap;
-    if (tame && !steps && l2 * MISS_SCALE > reach * reach) {
-      out[k] = Infinity;
-      continue;
-    }
-    let t = Infinity;
-    let E = NaN;
-    let tier = TIER_DOUBLE;
-    let toExact = !tame;
-    let t0 = NaN,
-      t1 = NaN;
-    let l = NaN,
-      discQ = NaN;
-    if (tame) {
-      l = Math.sqrt(l2);
-      discQ = A * (r - l) * (r + l);
-      // ε_l: the cheap one above when it certifies, else with |f| itself.
-      let el = elCheap + PERP_L * l;
-      if (!(Math.abs(r - l) > el)) el = PERP_F_ROOT * Math.sqrt(ff) + PERP_L * l;
-      if (!(Math.abs(r - l) > el)) toExact = true;
-      else if (l < r) {
-        // Stable's roots: q = −(h + sign(h)√discQ) never cancels; the smaller root is one
-        // division (AC ≤ q², so C/q ≤ q/A when q > 0), the larger formed only when needed.
-        const sq = Math.sqrt(discQ);
-        const q = h >= 0 ? -(h + sq) : sq - h;
-        const C = ff - rr;
-        const lo0 = (h >= 0 ? q / A : C / q) + 0;
-        // A·g from tier 1's bracket when R − l̂ clears GAP_MARGIN·ε_l, else 0 (then tier 1
-        // certifies nothing: its denominator would be σP′ alone; tier 2 brackets g itself).
-        const agLo = r - l > GAP_MARGIN * el ? 2 * sq * GAP_LO : 0;
-        RIN[0] = lo0;
-        RIN[1] = -1;
-        RIN[2] = agLo;
-        let a0 = lo0;
-        let E0 = agLo > 0 ? residualBound(rays, i, spheres, j) : NaN;
-        let tier0 = TIER_DOUBLE;
-        // Refine the smaller root only when its tier-1 bound decides nothing.
-        if (!(E0 <= accept * (Math.abs(a0) - E0) || a0 + E0 < tMin || a0 - E0 > tMax)) {
+    l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+    discQ = A * (r - l) * (r + l);
+    // ε_l with F = (ff + 1)/2 when it certifies, else with |f| itself.
+    let el = PERP_F_CHEAP * (ff + 1) + PERP_L * l;
+    if (!(Math.abs(r - l) > el)) el = PERP_F_ROOT * Math.sqrt(ff) + PERP_L * l;
+    if (!(Math.abs(r - l) > el)) toExact = true;
+    else if (l < r) {
+      // Stable's roots: q = −(h + sign(h)√discQ) never cancels; the smaller root is one
+      // division (AC ≤ q², so C/q ≤ q/A when q > 0), the larger formed only when needed.
+      const sq = Math.sqrt(discQ);
+      const q = h >= 0 ? -(h + sq) : sq - h;
+      const C = ff - rr;
+      // A·g from tier 1's bracket when R − l̂ clears GAP_MARGIN·ε_l, else 0 (then tier 1
+      // certifies nothing: tier 2 brackets g itself).
+      const agLo = r - l > GAP_MARGIN * el ? 2 * sq * GAP_LO : 0;
+      // f = e − c's rounding errors (Knuth's TwoSum), for the residual.
+      let b = fx - rays[i];
+      const flx = rays[i] - (fx - b) + (-spheres[j] - b);
+      b = fy - rays[i + 1];
+      const fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
+      b = fz - rays[i + 2];
+      const flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
+      // The smaller root, then the larger only when the smaller is before tMin.
+      for (let side = -1; side <= 1; side += 2) {
+        const start = (side < 0 === h >= 0 ? q / A : C / q) + 0;
+        // Tier 1's certificate for stable's root: ŵ = fl(f̂ + fl(t̂d)), so w = f + t̂d =
+        // ŵ + fl + ε with |εᵢ| ≤ u(|fl(t̂dᵢ)| + |ŵᵢ|); P = |w|² − R² and d·w from it.
+        const wx = fx + start * dx,
+          wy = fy + start * dy,
+          wz = fz + start * dz;
+        const S = wx * wx + wy * wy + wz * wz;
+        const Pm = S - rr;
+        const P = Pm + 2 * (wx * flx + wy * fly + wz * flz);
+        const mx = dx * wx,
+          my = dy * wy,
+          mz = dz * wz;
+        const sd = side * (mx + my + mz);
+        const M = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
+        const at = Math.abs(start);
+        // |P − P̂|: the squares' sum (P_SQUARES), R²'s rounding u·rr, the subtraction's
+        // and the last sum's, the counted ε through 2ŵ·ε and the correction's own
+        // evaluation (P_EPS, with Σ|ŵᵢ||pᵢ| ≤ |t̂|·M), and (fl + ε)² (P_SECOND).
+        const errP =
+          (P_SQUARES * S +
+            u * rr +
+            u * Math.abs(Pm) +
+            u * Math.abs(P) +
+            P_EPS * (at * M + S) +
+            P_SECOND * (at * at * A + S) +
+            UNDERFLOW) *
+          BOUND_UP;
+        // |d·w − fl(Σmᵢ)| ≤ DOT_SUM·M + DOT_EPS·(|t̂|A + M).
+        const errDot = (DOT_SUM * M + DOT_EPS * (at * A + M) + UNDERFLOW) * BOUND_UP;
+        // σ·d·w > 0 puts t̂ on its root's side of the midpoint, and then |x| = 2|P|/(σP′ + A·g)
+        // for x = t̂ − t*, the denominator at least 2(σ d̂·ŵ − errDot) + A·g.
+        let a = start;
+        let e =
+          agLo > 0 && sd > errDot ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP : NaN;
+        // Tier 2 only when tier 1's bound decides nothing.
+        if (!(e <= accept * (Math.abs(a) - e) || a + e < tMin || a - e > tMax)) {
           prepRefine(A, sq, el, r, l);
-          RIN[0] = lo0;
-          RIN[1] = -1;
+          RIN[0] = start;
+          RIN[1] = side;
           refine(rays, i, spheres, j);
-          a0 = RT[0];
-          E0 = RT[1];
-          tier0 = TIER_DD;
+          a = RT[0];
+          e = RT[1];
+          tier = TIER_DD;
         }
-        t0 = a0;
-        tier = tier0;
-        if (a0 !== a0) toExact = true;
-        else if (a0 - E0 > tMax) {
-          // both roots beyond tMax: a miss
-        } else if (a0 + E0 < tMin || steps) {
-          // The larger root: needed when the smaller is before tMin (and shown by a trace).
-          const hi0 = (h >= 0 ? C / q : q / A) + 0;
-          RIN[0] = hi0;
-          RIN[1] = 1;
-          RIN[2] = agLo;
-          let a1 = hi0;
-          let E1 = agLo > 0 ? residualBound(rays, i, spheres, j) : NaN;
-          let tier1 = TIER_DOUBLE;
-          const need1 = a0 + E0 < tMin;
-          if (need1 && !(E1 <= accept * (Math.abs(a1) - E1) || a1 + E1 < tMin || a1 - E1 > tMax)) {
-            prepRefine(A, sq, el, r, l);
-            RIN[0] = hi0;
-            RIN[1] = 1;
-            refine(rays, i, spheres, j);
-            a1 = RT[0];
-            E1 = RT[1];
-            tier1 = TIER_DD;
-          }
-          t1 = a1 === a1 ? a1 : hi0;
-          if (need1) {
-            if (tier1 === TIER_DD) tier = TIER_DD;
-            if (a1 !== a1) toExact = true;
-            else if (a1 + E1 < tMin || a1 - E1 > tMax) {
-              // the larger root outside the range too: a miss
-            } else if (a1 - E1 > tMin && a1 + E1 < tMax && E1 <= accept * (Math.abs(a1) - E1)) {
-              t = a1;
-              E = E1;
-            } else toExact = true;
-          }
-        }
-        if (!toExact && t === Infinity && !(a0 + E0 < tMin) && !(a0 - E0 > tMax)) {
-          if (a0 - E0 > tMin && a0 + E0 < tMax && E0 <= accept * (Math.abs(a0) - E0)) {
-            t = a0;
-            E = E0;
-          } else toExact = true;
-        }
+        if (side < 0) t0 = a;
+        else t1 = a;
+        if (a !== a) toExact = true;
+        else if (a - e > tMax) {
+          // this root beyond tMax, and the larger with it: a miss
+        } else if (a + e < tMin) {
+          // before tMin: the larger root decides (after it, a miss)
+          if (side < 0) continue;
+        } else if (a - e > tMin && a + e < tMax && e <= accept * (Math.abs(a) - e)) {
+          t = a;
+          E = e;
+        } else toExact = true;
+        break;
       }
-      // else: certified miss, the line passes outside
+      // A trace shows both roots; the larger one, when it did not decide, as stable computed it.
+      if (steps && t1 !== t1) t1 = (h >= 0 ? C / q : q / A) + 0;
     }
-    if (toExact) {
-      // Tier 3: exact (fills the steps with exact's numbers); a correctly rounded t is
-      // within half an ulp of the root.
-      t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
-      if (steps) {
-        s.decidedBy = 'exact';
-        s.tBound = t === Infinity ? NaN : 0.5 * ulpOf(t);
-      }
-    } else if (steps) {
-      s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
-      s.tBound = t === Infinity ? NaN : E;
-      s.A = A;
-      s.B = 2 * h;
-      s.C = ff - rr;
-      s.discriminant = 4 * discQ;
-      s.perpDistance = l;
-      s.t0 = t0;
-      s.t1 = t1;
-    }
-    out[k] = t;
-    if (t !== Infinity) hits++;
+    // else: certified miss, the line passes outside
   }
-  return hits;
+  if (toExact) {
+    // Tier 3: exact (fills the steps with exact's numbers); a correctly rounded t is
+    // within half an ulp of the root.
+    t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
+    if (steps) {
+      s.decidedBy = 'exact';
+      s.tBound = t === Infinity ? NaN : 0.5 * ulpOf(t);
+    }
+  } else if (steps) {
+    s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
+    s.tBound = t === Infinity ? NaN : E;
+    s.A = A;
+    s.B = 2 * h;
+    s.C = ff - rr;
+    s.discriminant = 4 * discQ;
+    s.perpDistance = l;
+    s.t0 = t0;
+    s.t1 = t1;
+  }
+  out[k] = t;
+  return t === Infinity ? 0 : 1;
 }
 
 /**
