@@ -81,9 +81,7 @@ if (pairArg >= 0 || baseArg >= 0) {
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
 function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
   const args = ['--pair', kind, m.method, m.precision, ...(m.maxUlps === undefined ? [] : [String(m.maxUlps)])];
-  const runs = Array.from({ length: REPEATS }, () => inChild(args)).sort(
-    (a, b) => a.ratio - b.ratio,
-  );
+  const runs = Array.from({ length: REPEATS }, () => inChild(args)).sort((a, b) => a.ratio - b.ratio);
   return runs[runs.length >> 1];
 }
 const sphereTimes = sphereMethods.map((m) => pair('sphere', m));

@@ -322,8 +322,7 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number): void
   // Newton's own remainder A x²/P′, then P's and P′'s errors through the step, δ's rounding,
   // and the step's own rounding |tErr| (exact).
   const E =
-    ((A * A_UP * xb * xb + errP + Math.abs(delta) * errDP) * ainvLo + STEP_ROUND * Math.abs(delta)) *
-      BOUND_UP +
+    ((A * A_UP * xb * xb + errP + Math.abs(delta) * errDP) * ainvLo + STEP_ROUND * Math.abs(delta)) * BOUND_UP +
     Math.abs(tErr) * ONE_UP +
     UNDERFLOW;
   RT[0] = t + 0;
@@ -494,7 +493,9 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
         // for x = t̂ − t*, the denominator at least 2(σ d̂·ŵ − errDot) + A·g.
         let a = start;
         let e =
-          agLo > 0 && sd > errDot ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP : NaN;
+          agLo > 0 && sd > errDot
+            ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP
+            : NaN;
         // Tier 2 only when tier 1's bound decides nothing.
         if (!(e <= accept * (Math.abs(a) - e) || a + e < tMin || a - e > tMax)) {
           prepRefine(A, sq, el, r, l);

@@ -350,96 +350,12 @@ const DEN_1 = gamma(4);
 const RES_NR = gamma(6),
   RES_ND = 2 * u * (2 ** -26 + 2 * u) * (1 + gamma(4));
 
-/**
- * Tier 1's t for a certified hit: sets T2 to [t, E] (see the top of this
- * file), t NaN when n̂·d's sign is not certain or the magnitudes are not tame.
- */
-function planeT1(x: Float64Array, i: number, prim: Float64Array, j: number): void {
-  T2[0] = NaN;
-  const ox = x[i],
-    oy = x[i + 1],
-    oz = x[i + 2],
-    dx = x[i + 3],
-    dy = x[i + 4],
-    dz = x[i + 5];
-  const ax = prim[j],
-    ay = prim[j + 1],
-    az = prim[j + 2];
-  // q = a − e exactly, as qh + ql (TwoSum).
-  const qx = ax - ox,
-    qy = ay - oy,
-    qz = az - oz;
-  let w = qx - ax;
-  const qxl = ax - (qx - w) + (-ox - w);
-  w = qy - ay;
-  const qyl = ay - (qy - w) + (-oy - w);
-  w = qz - az;
-  const qzl = az - (qz - w) + (-oz - w);
-  // n̂ = ê1 × ê2 in double.
-  const e1x = prim[j + 3] - ax,
-    e1y = prim[j + 4] - ay,
-    e1z = prim[j + 5] - az;
-  const e2x = prim[j + 6] - ax,
-    e2y = prim[j + 7] - ay,
-    e2z = prim[j + 8] - az;
-  const p1 = e1y * e2z,
-    q1 = e1z * e2y,
-    p2 = e1z * e2x,
-    q2 = e1x * e2z,
-    p3 = e1x * e2y,
-    q3 = e1y * e2x;
-  const nx = p1 - q1,
-    ny = p2 - q2,
-    nz = p3 - q3;
-  const mx = nx * dx,
-    my = ny * dy,
-    mz = nz * dz;
-  const den = mx + my + mz;
-  const ND = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
-  const errDen = DEN_1 * ND + UNDERFLOW;
-  const aden = Math.abs(den);
-  if (!(aden > 4 * errDen) || !(aden > DEN_MIN)) return;
-  const inv = 1 / den;
-  const t0 = (nx * qx + ny * qy + nz * qz) * inv;
-  if (!(Math.abs(t0) < TAME_T)) return;
-  // t_h: t₀'s leading 26 bits, and d's halves: t_h·d_hᵢ and t_h·d_lᵢ are exact.
-  let z = SPLIT * t0;
-  const th = z - (z - t0);
-  z = SPLIT * dx;
-  const dxh = z - (z - dx);
-  z = SPLIT * dy;
-  const dyh = z - (z - dy);
-  z = SPLIT * dz;
-  const dzh = z - (z - dz);
-  const rx = th * dxh - qx + (th * (dx - dxh) - qxl),
-    ry = th * dyh - qy + (th * (dy - dyh) - qyl),
-    rz = th * dzh - qz + (th * (dz - dzh) - qzl);
-  const f1 = nx * rx,
-    f2 = ny * ry,
-    f3 = nz * rz;
-  const f = f1 + f2 + f3;
-  const NR = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
-  const an = Math.abs(nx) + Math.abs(ny) + Math.abs(nz);
-  const ath = Math.abs(th);
-  const errF = (RES_NR * NR + RES_ND * ath * ND) * BOUND_UP + UNDERFLOW * (1 + an);
-  // One Newton step: the residual is linear, δ = −f̂/den up to f's and den's errors.
-  const delta = -f * inv;
-  const t = th + delta;
-  w = t - th;
-  const tErr = th - (t - w) + (delta - w);
-  const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
-  const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
-  // The plane's shift from δn: |δn·(p − a)| with p inside the triangle.
-  const errPlane =
-    NORMAL_1 *
-    ((Math.abs(p1) + Math.abs(q1)) * Math.max(Math.abs(e1x), Math.abs(e2x)) +
-      (Math.abs(p2) + Math.abs(q2)) * Math.max(Math.abs(e1y), Math.abs(e2y)) +
-      (Math.abs(p3) + Math.abs(q3)) * Math.max(Math.abs(e1z), Math.abs(e2z))) *
-    ONE_UP *
-    ainv;
-  T2[0] = t + 0;
-  T2[1] = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
-}
+/** Rays per block: pass 1's survivors are listed, then decided one by one. */
+const BLOCK = 256;
+const SURVIVORS = new Int32Array(BLOCK);
+const FLAGS = new Int32Array(BLOCK);
+/** The kernel's parameters for triangleOne: [tMin, tMax, acceptance factor] (doubles passed as arguments are boxed). */
+const PARAMS = new Float64Array(3);
 
 // Which tier decided.
 const TIER_DOUBLE = 0,
@@ -457,42 +373,51 @@ export function triangleRobust(
   s?: TriangleSteps,
   maxUlps: number = DEFAULT_MAX_ULPS,
 ): number {
-  const accept = acceptFactor(checkMaxUlps(maxUlps));
+  PARAMS[0] = tMin;
+  PARAMS[1] = tMax;
+  PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
+  // A trace (steps) decides every ray in pass 2.
+  const all = s !== undefined ? 1 : 0;
+  const culling = cull ? 1 : 0;
   let hits = 0;
-  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
-    const ox = rays[ri],
-      oy = rays[ri + 1],
-      oz = rays[ri + 2];
-    const dx = rays[ri + 3],
-      dy = rays[ri + 4],
-      dz = rays[ri + 5];
-    const ax = tris[pj],
-      ay = tris[pj + 1],
-      az = tris[pj + 2];
-    const bx = tris[pj + 3],
-      by = tris[pj + 4],
-      bz = tris[pj + 5];
-    const cx = tris[pj + 6],
-      cy = tris[pj + 7],
-      cz = tris[pj + 8];
-    // Tier 1: watertight's edge functions (as in triangle.ts).
-    const Ax0 = ax - ox,
-      Ay0 = ay - oy,
-      Az0 = az - oz;
-    const Bx0 = bx - ox,
-      By0 = by - oy,
-      Bz0 = bz - oz;
-    const Cx0 = cx - ox,
-      Cy0 = cy - oy,
-      Cz0 = cz - oz;
-    const adx = Math.abs(dx),
-      ady = Math.abs(dy),
-      adz = Math.abs(dz);
-    let dkx: number, dky: number, dkz: number;
-    let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
-    let Ckx: number, Cky: number, Ckz: number;
-    // prettier-ignore
-    if (adx >= ady && adx >= adz) {
+  for (let base = 0; base < n; base += BLOCK) {
+    const end = Math.min(n, base + BLOCK);
+    let count = 0;
+    // Pass 1: tier 1's certified edge signs; a ray survives unless it certainly misses.
+    for (let m = base, ri = 6 * base, pj = 9 * base; m < end; m++, ri += 6, pj += 9) {
+      const ox = rays[ri],
+        oy = rays[ri + 1],
+        oz = rays[ri + 2];
+      const dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      const ax = tris[pj],
+        ay = tris[pj + 1],
+        az = tris[pj + 2];
+      const bx = tris[pj + 3],
+        by = tris[pj + 4],
+        bz = tris[pj + 5];
+      const cx = tris[pj + 6],
+        cy = tris[pj + 7],
+        cz = tris[pj + 8];
+      // Tier 1: watertight's edge functions (as in triangle.ts).
+      const Ax0 = ax - ox,
+        Ay0 = ay - oy,
+        Az0 = az - oz;
+      const Bx0 = bx - ox,
+        By0 = by - oy,
+        Bz0 = bz - oz;
+      const Cx0 = cx - ox,
+        Cy0 = cy - oy,
+        Cz0 = cz - oz;
+      const adx = Math.abs(dx),
+        ady = Math.abs(dy),
+        adz = Math.abs(dz);
+      let dkx: number, dky: number, dkz: number;
+      let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
+      let Ckx: number, Cky: number, Ckz: number;
+      // prettier-ignore
+      if (adx >= ady && adx >= adz) {
       dkz = dx; Akz = Ax0; Bkz = Bx0; Ckz = Cx0;
       if (dx >= 0) { dkx = dy; dky = dz; Akx = Ay0; Aky = Az0; Bkx = By0; Bky = Bz0; Ckx = Cy0; Cky = Cz0; }
       else { dkx = dz; dky = dy; Akx = Az0; Aky = Ay0; Bkx = Bz0; Bky = By0; Ckx = Cz0; Cky = Cy0; }
@@ -505,75 +430,184 @@ export function triangleRobust(
       if (dz >= 0) { dkx = dx; dky = dy; Akx = Ax0; Aky = Ay0; Bkx = Bx0; Bky = By0; Ckx = Cx0; Cky = Cy0; }
       else { dkx = dy; dky = dx; Akx = Ay0; Aky = Ax0; Bkx = By0; Bky = Bx0; Ckx = Cy0; Cky = Cx0; }
     }
-    const Sx = dkx / dkz;
-    const Sy = dky / dkz;
-    const Ax = Akx - Sx * Akz,
-      Ay = Aky - Sy * Akz;
-    const Bx = Bkx - Sx * Bkz,
-      By = Bky - Sy * Bkz;
-    const Cx = Ckx - Sx * Ckz,
-      Cy = Cky - Sy * Ckz;
-    const U = Cx * By - Cy * Bx;
-    const V = Ax * Cy - Ay * Cx;
-    const W = Bx * Ay - By * Ax;
-    // One bound for all three edge functions, from the vertices' sums
-    // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0, with the
-    // underflow slacks EDGE_UNDERFLOW_P and EDGE_UNDERFLOW.
-    const nS = Math.abs(Ax) + Math.abs(Ay) + Math.abs(Bx) + Math.abs(By) + Math.abs(Cx) + Math.abs(Cy);
-    // Σ|vertex − e| over the nine translated coordinates, kz counted once more in ES.
-    const zS = Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz);
-    const M0 = Math.abs(Akx) + Math.abs(Aky) + Math.abs(Bkx) + Math.abs(Bky) + Math.abs(Ckx) + Math.abs(Cky) + zS;
-    const ES = SHEAR_ERR * (nS + M0 + 2 * zS) + EDGE_UNDERFLOW_P;
-    const err0 = BOUND_UP * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + EDGE_UNDERFLOW;
-    // Certain signs: |Û|(1 − u) > err0, i.e. |U| itself clears the bound (NaN or ∞: never certain).
-    const lim = err0 * (1 + 2 * u);
-    const pos = bit(U > lim) | (bit(V > lim) << 1) | (bit(W > lim) << 2);
-    const neg = bit(U < -lim) | (bit(V < -lim) << 1) | (bit(W < -lim) << 2);
-    let tk = Infinity;
-    let E = NaN;
-    let tier = TIER_DOUBLE;
-    let certain = false;
-    if (pos !== 0 && neg !== 0) {
-      certain = true; // two edges disagree: the ray passes outside
-    } else if (pos === 7 || neg === 7) {
-      if (cull && neg === 7)
-        certain = true; // back face, culled
-      else if (M0 < TRI_HUGE && adx + ady + adz < TRI_HUGE) {
-        // Tiers 1 and 2 want the vertices within TRI_HUGE of e and |d| under it (sums;
-        // NaN fails): products of up to four such stay finite.
-        planeT1(rays, ri, tris, pj);
-        let t = T2[0],
-          e = T2[1];
-        if (!(e <= accept * (Math.abs(t) - e) || t + e < tMin || t - e > tMax)) {
-          planeT(rays, ri, tris, pj);
-          t = T2[0];
-          e = T2[1];
-          tier = TIER_DD;
-        }
-        if (t + e < tMin || t - e > tMax) certain = true; // the plane is met outside [tMin, tMax]
-        else if (t - e > tMin && t + e < tMax && e <= accept * (Math.abs(t) - e)) {
-          certain = true;
-          tk = t;
-          E = e;
-        }
-      }
+      const Sx = dkx / dkz;
+      const Sy = dky / dkz;
+      const Ax = Akx - Sx * Akz,
+        Ay = Aky - Sy * Akz;
+      const Bx = Bkx - Sx * Bkz,
+        By = Bky - Sy * Bkz;
+      const Cx = Ckx - Sx * Ckz,
+        Cy = Cky - Sy * Ckz;
+      const U = Cx * By - Cy * Bx;
+      const V = Ax * Cy - Ay * Cx;
+      const W = Bx * Ay - By * Ax;
+      // One bound for all three edge functions, from the vertices' sums
+      // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0, with the
+      // underflow slacks EDGE_UNDERFLOW_P and EDGE_UNDERFLOW.
+      const nS = Math.abs(Ax) + Math.abs(Ay) + Math.abs(Bx) + Math.abs(By) + Math.abs(Cx) + Math.abs(Cy);
+      // Σ|vertex − e| over the nine translated coordinates, kz counted once more in ES.
+      const zS = Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz);
+      const M0 = Math.abs(Akx) + Math.abs(Aky) + Math.abs(Bkx) + Math.abs(Bky) + Math.abs(Ckx) + Math.abs(Cky) + zS;
+      const ES = SHEAR_ERR * (nS + M0 + 2 * zS) + EDGE_UNDERFLOW_P;
+      const err0 = BOUND_UP * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + EDGE_UNDERFLOW;
+      // Certain signs: |Û|(1 − u) > err0, i.e. |U| itself clears the bound (NaN or ∞: never certain).
+      const lim = err0 * (1 + 2 * u);
+      const pos = bit(U > lim) | (bit(V > lim) << 1) | (bit(W > lim) << 2);
+      const neg = bit(U < -lim) | (bit(V < -lim) << 1) | (bit(W < -lim) << 2);
+      // Tiers 1 and 2 want the vertices within TRI_HUGE of e and |d| under it (sums; NaN
+      // fails): products of up to four such stay finite.
+      const tame = bit(M0 < TRI_HUGE) & bit(adx + ady + adz < TRI_HUGE);
+      out[m] = Infinity;
+      SURVIVORS[count] = m;
+      FLAGS[count] = pos | (neg << 3) | (tame << 6);
+      // Two edges disagreeing: the ray passes outside; a certain back face with culling: culled.
+      count += ((bit(pos === 0) | bit(neg === 0)) & (bit(neg !== 7) | (culling ^ 1))) | all;
     }
-    if (!certain) {
-      tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (s !== undefined) {
-        s.decidedBy = 'exact';
-        // a correctly rounded t is within half an ulp of the exact one
-        s.tBound = tk === Infinity ? NaN : 0.5 * ulpOf(tk);
-      }
-    } else if (s !== undefined) {
-      // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
-      triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (tk !== Infinity) s.tPlane = tk;
-      s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
-      s.tBound = tk === Infinity ? NaN : E;
-    }
-    out[m] = tk;
-    if (tk !== Infinity) hits++;
+    for (let c = 0; c < count; c++) hits += triangleOne(rays, tris, out, SURVIVORS[c], FLAGS[c], cull, s);
   }
   return hits;
+}
+
+/** Ray m against triangle m, robust, given pass 1's signs (flags: pos | neg << 3 | tame << 6); writes out[m], returns 1 for a hit. */
+function triangleOne(
+  rays: Float64Array,
+  tris: Float64Array,
+  out: Float64Array,
+  m: number,
+  flags: number,
+  cull: boolean,
+  s?: TriangleSteps,
+): number {
+  const ri = 6 * m,
+    pj = 9 * m;
+  const tMin = PARAMS[0],
+    tMax = PARAMS[1],
+    accept = PARAMS[2];
+  const pos = flags & 7,
+    neg = (flags >> 3) & 7;
+  let tk = Infinity;
+  let E = NaN;
+  let tier = TIER_DOUBLE;
+  let certain = false;
+  if (pos !== 0 && neg !== 0) {
+    certain = true; // two edges disagree: the ray passes outside
+  } else if (pos === 7 || neg === 7) {
+    if (cull && neg === 7)
+      certain = true; // back face, culled
+    else if (flags & 64) {
+      // Tier 1's t (see the top of this file).
+      const ox = rays[ri],
+        oy = rays[ri + 1],
+        oz = rays[ri + 2],
+        dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      const ax = tris[pj],
+        ay = tris[pj + 1],
+        az = tris[pj + 2];
+      // q = a − e exactly, as qh + ql (TwoSum).
+      const qx = ax - ox,
+        qy = ay - oy,
+        qz = az - oz;
+      let w = qx - ax;
+      const qxl = ax - (qx - w) + (-ox - w);
+      w = qy - ay;
+      const qyl = ay - (qy - w) + (-oy - w);
+      w = qz - az;
+      const qzl = az - (qz - w) + (-oz - w);
+      // n̂ = ê1 × ê2 in double.
+      const e1x = tris[pj + 3] - ax,
+        e1y = tris[pj + 4] - ay,
+        e1z = tris[pj + 5] - az;
+      const e2x = tris[pj + 6] - ax,
+        e2y = tris[pj + 7] - ay,
+        e2z = tris[pj + 8] - az;
+      const p1 = e1y * e2z,
+        q1 = e1z * e2y,
+        p2 = e1z * e2x,
+        q2 = e1x * e2z,
+        p3 = e1x * e2y,
+        q3 = e1y * e2x;
+      const nx = p1 - q1,
+        ny = p2 - q2,
+        nz = p3 - q3;
+      const mx = nx * dx,
+        my = ny * dy,
+        mz = nz * dz;
+      const den = mx + my + mz;
+      const ND = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
+      const errDen = DEN_1 * ND + UNDERFLOW;
+      const aden = Math.abs(den);
+      const inv = 1 / den;
+      const t0 = (nx * qx + ny * qy + nz * qz) * inv;
+      // n̂·d's sign certain and the magnitudes tame, else t is NaN (tier 2 or exact decide).
+      const ok1 = aden > 4 * errDen && aden > DEN_MIN && Math.abs(t0) < TAME_T;
+      // t_h: t₀'s leading 26 bits, and d's halves: t_h·d_hᵢ and t_h·d_lᵢ are exact.
+      let z = SPLIT * t0;
+      const th = z - (z - t0);
+      z = SPLIT * dx;
+      const dxh = z - (z - dx);
+      z = SPLIT * dy;
+      const dyh = z - (z - dy);
+      z = SPLIT * dz;
+      const dzh = z - (z - dz);
+      const rx = th * dxh - qx + (th * (dx - dxh) - qxl),
+        ry = th * dyh - qy + (th * (dy - dyh) - qyl),
+        rz = th * dzh - qz + (th * (dz - dzh) - qzl);
+      const f1 = nx * rx,
+        f2 = ny * ry,
+        f3 = nz * rz;
+      const f = f1 + f2 + f3;
+      const NR = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
+      const an = Math.abs(nx) + Math.abs(ny) + Math.abs(nz);
+      const ath = Math.abs(th);
+      const errF = (RES_NR * NR + RES_ND * ath * ND) * BOUND_UP + UNDERFLOW * (1 + an);
+      // One Newton step: the residual is linear, δ = −f̂/den up to f's and den's errors.
+      const delta = -f * inv;
+      const t = th + delta;
+      w = t - th;
+      const tErr = th - (t - w) + (delta - w);
+      const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
+      const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
+      // The plane's shift from δn: |δn·(p − a)| with p inside the triangle.
+      const errPlane =
+        NORMAL_1 *
+        ((Math.abs(p1) + Math.abs(q1)) * Math.max(Math.abs(e1x), Math.abs(e2x)) +
+          (Math.abs(p2) + Math.abs(q2)) * Math.max(Math.abs(e1y), Math.abs(e2y)) +
+          (Math.abs(p3) + Math.abs(q3)) * Math.max(Math.abs(e1z), Math.abs(e2z))) *
+        ONE_UP *
+        ainv;
+      tk = ok1 ? t + 0 : NaN;
+      let e = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
+      if (!(e <= accept * (Math.abs(tk) - e) || tk + e < tMin || tk - e > tMax)) {
+        planeT(rays, ri, tris, pj);
+        tk = T2[0];
+        e = T2[1];
+        tier = TIER_DD;
+      }
+      if (tk + e < tMin || tk - e > tMax) {
+        certain = true; // the plane is met outside [tMin, tMax]
+        tk = Infinity;
+      } else if (tk - e > tMin && tk + e < tMax && e <= accept * (Math.abs(tk) - e)) {
+        certain = true;
+        E = e;
+      } else tk = Infinity;
+    }
+  }
+  if (!certain) {
+    tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
+    if (s !== undefined) {
+      s.decidedBy = 'exact';
+      // a correctly rounded t is within half an ulp of the exact one
+      s.tBound = tk === Infinity ? NaN : 0.5 * ulpOf(tk);
+    }
+  } else if (s !== undefined) {
+    // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
+    triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
+    if (tk !== Infinity) s.tPlane = tk;
+    s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
+    s.tBound = tk === Infinity ? NaN : E;
+  }
+  out[m] = tk;
+  return tk === Infinity ? 0 : 1;
 }
