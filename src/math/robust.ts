@@ -438,9 +438,10 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
       lz = fz - kk * dz;
     l = Math.sqrt(lx * lx + ly * ly + lz * lz);
     discQ = A * (r - l) * (r + l);
-    // ε_l with F = (ff + 1)/2 when it certifies, else with |f| itself.
+    // ε_l with F = (ff + 1)/2 when R − l̂ clears it GAP_MARGIN times (then it decides the
+    // line and brackets the gap), else with |f| itself.
     let el = PERP_F_CHEAP * (ff + 1) + PERP_L * l;
-    if (!(Math.abs(r - l) > el)) el = PERP_F_ROOT * Math.sqrt(ff) + PERP_L * l;
+    if (!(Math.abs(r - l) > GAP_MARGIN * el)) el = PERP_F_ROOT * Math.sqrt(ff) + PERP_L * l;
     if (!(Math.abs(r - l) > el)) toExact = true;
     else if (l < r) {
       // Stable's roots: q = −(h + sign(h)√discQ) never cancels; the smaller root is one

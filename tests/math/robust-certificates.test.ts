@@ -1,0 +1,308 @@
+// robust's certificates tested as certificates. Each hit's trace carries the
+// bound it was accepted with (tBound = E, |t − t*| ≤ E for the exact t*) and
+// the tier that decided (decidedBy). Here:
+// - on every hard-case family (src/bench/hardcases.ts) and maxUlps 1, 4, 16,
+//   64: the verdict is exact's, t* lies within tBound of t (decided exactly,
+//   in BigInt: exact.ts sphereRootWithin / triangleTWithin), tBoundUlps ≤
+//   maxUlps, and the correctly rounded t is within maxUlps ulps;
+// - each tier's certificate at its threshold, written here from the bounds'
+//   statements in robust.ts and robustTriangle.ts: inputs on which it is just
+//   insufficient (the fast tier must refuse them, the next decide) and just
+//   sufficient (the fast tier must accept). A looser acceptance, a dropped
+//   term or a changed γ(n) count in those bounds moves a threshold across
+//   one of these inputs.
+import { describe, expect, test } from 'vitest';
+import { sphereFamilies, triangleFamilies } from '../../src/bench/hardcases';
+import { makeScene } from '../../src/bench/scene';
+import {
+  createSphereTrace,
+  createTriangleTrace,
+  intersectSpheres,
+  intersectTriangles,
+  traceSphere,
+  traceTriangle,
+  ulpDistance,
+  type SphereTrace,
+  type TriangleTrace,
+} from '../../src/math';
+import { sphereRootWithin, triangleTWithin } from '../../src/math/exact';
+import { ray, sphere, tri, v } from './helpers';
+
+const u = 2 ** -53;
+const gamma = (n: number) => (n * u) / (1 - n * u);
+const ULPS = [1, 4, 16, 64];
+/** The acceptance rule (robust.ts): E ≤ m·u·(1 − γ(3))·(|t| − E). Its threshold m* for a given t and E. */
+const threshold = (t: number, E: number) => E / (u * (1 - gamma(3)) * (Math.abs(t) - E));
+const P = (a: Float64Array, j: number) => v(a[j], a[j + 1], a[j + 2]);
+
+/** The hit's certificate against the exact root: |t − t*| ≤ tBound exactly, tBoundUlps ≤ m, t within m ulps of exact's. */
+function checkSphereHit(
+  r: SphereTrace,
+  x: SphereTrace,
+  rays: Float64Array,
+  spheres: Float64Array,
+  k: number,
+  m: number,
+  msg: string,
+) {
+  expect(r.tBound, msg).toBeGreaterThanOrEqual(0);
+  expect(r.tBoundUlps, msg).toBeLessThanOrEqual(m);
+  expect(
+    sphereRootWithin(rays, 6 * k, spheres, 4 * k, x.root === 0 ? -1 : 1, r.t, r.tBound),
+    `t* within tBound ${msg}`,
+  ).toBe(true);
+  expect(ulpDistance(r.t, x.t), msg).toBeLessThanOrEqual(m);
+}
+
+function checkTriangleHit(
+  r: TriangleTrace,
+  x: TriangleTrace,
+  rays: Float64Array,
+  tris: Float64Array,
+  k: number,
+  m: number,
+  msg: string,
+) {
+  expect(r.tBound, msg).toBeGreaterThanOrEqual(0);
+  expect(r.tBoundUlps, msg).toBeLessThanOrEqual(m);
+  expect(triangleTWithin(rays, 6 * k, tris, 9 * k, r.t, r.tBound), `t* within tBound ${msg}`).toBe(true);
+  expect(ulpDistance(r.t, x.t), msg).toBeLessThanOrEqual(m);
+}
+
+describe('robust sphere: the certificate on every hard-case family, maxUlps 1, 4, 16, 64', () => {
+  test.each(sphereFamilies(200).map((f) => [f.id, f] as const))('%s', (_, f) => {
+    const r = createSphereTrace(),
+      x = createSphereTrace();
+    const n = f.exact.length;
+    const out = new Float64Array(n);
+    const tiers = new Set<string>();
+    for (const m of ULPS) {
+      intersectSpheres(f.rays, f.spheres, out, { method: 'robust', maxUlps: m, tMin: f.tMin });
+      for (let k = 0; k < n; k++) {
+        const rs = { origin: P(f.rays, 6 * k), direction: P(f.rays, 6 * k + 3) };
+        const sp = { center: P(f.spheres, 4 * k), radius: f.spheres[4 * k + 3] };
+        traceSphere(rs, sp, { method: 'robust', maxUlps: m, tMin: f.tMin }, r);
+        const msg = `${f.id} case ${k} maxUlps ${m}`;
+        expect(r.hit, msg).toBe(f.exact[k] !== Infinity);
+        expect(out[k], `kernel = trace ${msg}`).toBe(r.hit ? r.t : Infinity);
+        tiers.add(r.decidedBy!);
+        if (!r.hit) {
+          expect(r.tBound, msg).toBeNaN();
+          continue;
+        }
+        traceSphere(rs, sp, { method: 'exact', tMin: f.tMin }, x);
+        checkSphereHit(r, x, f.rays, f.spheres, k, m, msg);
+      }
+    }
+    expect(tiers.size, 'the family reaches more than one tier').toBeGreaterThan(0);
+  });
+});
+
+describe('robust triangle: the certificate on every hard-case family, maxUlps 1, 4, 16, 64', () => {
+  test.each(triangleFamilies(100).map((f) => [f.id, f] as const))('%s', (_, f) => {
+    const r = createTriangleTrace(),
+      x = createTriangleTrace();
+    const n = f.exact.length;
+    const out = new Float64Array(n);
+    for (const m of ULPS) {
+      intersectTriangles(f.rays, f.triangles, out, { method: 'robust', maxUlps: m });
+      for (let k = 0; k < n; k++) {
+        const rs = { origin: P(f.rays, 6 * k), direction: P(f.rays, 6 * k + 3) };
+        const t = { a: P(f.triangles, 9 * k), b: P(f.triangles, 9 * k + 3), c: P(f.triangles, 9 * k + 6) };
+        traceTriangle(rs, t, { method: 'robust', maxUlps: m }, r);
+        const msg = `${f.id} case ${k} maxUlps ${m}`;
+        expect(r.hit, msg).toBe(f.exact[k] !== Infinity);
+        expect(out[k], `kernel = trace ${msg}`).toBe(r.hit ? r.t : Infinity);
+        if (!r.hit) {
+          expect(r.tBound, msg).toBeNaN();
+          continue;
+        }
+        traceTriangle(rs, t, { method: 'exact' }, x);
+        checkTriangleHit(r, x, f.rays, f.triangles, k, m, msg);
+      }
+    }
+  });
+});
+
+/** Hits of the benchmark's scene as traces at maxUlps m, with their ray and primitive. */
+function sceneSphereHits(m: number, count: number) {
+  const sc = makeScene(4 * count);
+  const hits: { rs: ReturnType<typeof ray>; sp: ReturnType<typeof sphere>; t: number; E: number; by: string }[] = [];
+  const r = createSphereTrace();
+  for (let k = 0; k < sc.n && hits.length < count; k++) {
+    const rs = ray(P(sc.sphereRays, 6 * k), P(sc.sphereRays, 6 * k + 3));
+    const sp = sphere(P(sc.spheres, 4 * k), sc.spheres[4 * k + 3]);
+    traceSphere(rs, sp, { method: 'robust', maxUlps: m }, r);
+    if (r.hit) hits.push({ rs, sp, t: r.t, E: r.tBound, by: r.decidedBy! });
+  }
+  return hits;
+}
+
+function sceneTriangleHits(m: number, count: number) {
+  const sc = makeScene(6 * count);
+  const hits: { rs: ReturnType<typeof ray>; tr: ReturnType<typeof tri>; t: number; E: number; by: string }[] = [];
+  const r = createTriangleTrace();
+  for (let k = 0; k < sc.n && hits.length < count; k++) {
+    const rs = ray(P(sc.triangleRays, 6 * k), P(sc.triangleRays, 6 * k + 3));
+    const t = tri(P(sc.triangles, 9 * k), P(sc.triangles, 9 * k + 3), P(sc.triangles, 9 * k + 6));
+    traceTriangle(rs, t, { method: 'robust', maxUlps: m }, r);
+    if (r.hit) hits.push({ rs, tr: t, t: r.t, E: r.tBound, by: r.decidedBy! });
+  }
+  return hits;
+}
+
+// The acceptance rule at its threshold: just above m* the tier that bounded t
+// keeps it (same t, same bound), just below it refuses and the next tier
+// decides. A looser acceptance (say 10×) keeps it below m* too.
+const JUST = 1e-9;
+
+describe('the acceptance rule at its threshold', () => {
+  test('sphere tier 1 (double): kept just above m*, refused just below (tier 2 decides)', () => {
+    const hits = sceneSphereHits(64, 300).filter((h) => h.by === 'double' && threshold(h.t, h.E) > 1 + 1e-6);
+    expect(hits.length).toBeGreaterThan(200);
+    const r = createSphereTrace();
+    for (const h of hits.slice(0, 60)) {
+      const ms = threshold(h.t, h.E);
+      traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 + JUST) }, r);
+      expect(r.decidedBy).toBe('double');
+      expect(r.t).toBe(h.t);
+      expect(r.tBound).toBe(h.E);
+      traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
+      expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
+      expect(r.hit).toBe(true);
+    }
+  });
+
+  test('sphere tier 2 (double-double): kept just above m*, refused just below (exact decides)', () => {
+    // Tier 2's bound exceeds one ulp only where its bracket on the root is wide: huge spheres
+    // seen from just outside and grazing rays.
+    const r = createSphereTrace();
+    let tested = 0;
+    for (const f of sphereFamilies(200).filter((g) => g.id === 'huge-near' || g.id === 'grazing')) {
+      for (let k = 0; k < f.exact.length; k++) {
+        const rs = ray(P(f.rays, 6 * k), P(f.rays, 6 * k + 3));
+        const sp = sphere(P(f.spheres, 4 * k), f.spheres[4 * k + 3]);
+        traceSphere(rs, sp, { method: 'robust', maxUlps: 64, tMin: f.tMin }, r);
+        if (!r.hit || r.decidedBy !== 'double-double') continue;
+        const ms = threshold(r.t, r.tBound);
+        if (!(ms > 1 + 1e-6)) continue;
+        const { t, tBound } = r;
+        traceSphere(rs, sp, { method: 'robust', maxUlps: ms * (1 + JUST), tMin: f.tMin }, r);
+        expect(r.decidedBy).toBe('double-double');
+        expect([r.t, r.tBound]).toEqual([t, tBound]);
+        traceSphere(rs, sp, { method: 'robust', maxUlps: ms * (1 - JUST), tMin: f.tMin }, r);
+        expect(r.decidedBy, `${f.id} ${k}: m* = ${ms}`).toBe('exact');
+        expect(r.hit).toBe(true);
+        tested++;
+      }
+    }
+    expect(tested).toBeGreaterThan(5);
+  });
+
+  test('triangle tier 1 (double): kept just above m*, refused just below (tier 2 decides)', () => {
+    const hits = sceneTriangleHits(64, 300).filter((h) => h.by === 'double' && threshold(h.t, h.E) > 1 + 1e-6);
+    expect(hits.length).toBeGreaterThan(200);
+    const r = createTriangleTrace();
+    for (const h of hits.slice(0, 60)) {
+      const ms = threshold(h.t, h.E);
+      traceTriangle(h.rs, h.tr, { method: 'robust', maxUlps: ms * (1 + JUST) }, r);
+      expect(r.decidedBy).toBe('double');
+      expect([r.t, r.tBound]).toEqual([h.t, h.E]);
+      traceTriangle(h.rs, h.tr, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
+      expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
+      expect(r.hit).toBe(true);
+    }
+  });
+
+  test('maxUlps 1: every scene hit still certified, most by tier 2; maxUlps 64: nearly all by tier 1', () => {
+    const one = sceneSphereHits(1, 300);
+    for (const h of one) expect(h.E / h.t).toBeLessThanOrEqual(u * 1.0000001);
+    expect(one.filter((h) => h.by === 'exact').length).toBeLessThan(3);
+    const wide = sceneSphereHits(64, 300);
+    expect(wide.filter((h) => h.by === 'double').length).toBeGreaterThan(0.99 * wide.length);
+    const wideT = sceneTriangleHits(64, 300);
+    expect(wideT.filter((h) => h.by === 'double').length).toBeGreaterThan(0.9 * wideT.length);
+  });
+});
+
+// The line's certificate (robust.ts, PERP_F and PERP_L): stable's l̂ is within
+// ε_l = γ(12)·|f̂| + γ(4)·l̂ of |l|, so |R − l̂| > ε_l decides whether the line
+// meets the sphere; the kernel tries F = (|f|² + 1)/2 ≥ |f̂| first, then
+// √(|f|²)(1 + γ(3)). Rays parallel to z at x = x0 past the unit sphere at the
+// origin: l̂ = |x0| exactly, so R − l̂ = 1 − x0 is set to any multiple of u.
+// Outside (x0 > 1) the certificate alone decides (a certain miss in double);
+// inside, tier 1 bounds t only when R − l̂ > 64·ε_l (GAP_MARGIN), else tier 2.
+describe("tier 1's line certificate at its threshold", () => {
+  const unit = sphere(v(0, 0, 0), 1);
+  // ε_l as stated, with F = √ff(1 + γ(3)): the smaller of the two, the one that decides.
+  const epsL = (x0: number, z0: number) => gamma(12) * Math.hypot(x0, z0) * (1 + gamma(3)) + gamma(4) * Math.abs(x0);
+  const trace = (x0: number, z0: number, maxUlps = 4) => {
+    const r = traceSphere(ray(v(x0, 0, z0), v(0, 0, -1)), unit, { method: 'robust', maxUlps });
+    const x = traceSphere(ray(v(x0, 0, z0), v(0, 0, -1)), unit, { method: 'exact' });
+    expect(r.perpDistance).toBe(Math.abs(x0));
+    expect(r.hit).toBe(x.hit);
+    return r;
+  };
+  // The sphere far away (z0 = 100): ε_l is mostly γ(12)·|f|, and a 1% margin is 12 ulps of x0.
+  test.each([
+    ['just inside the bound, outside: tier 1 cannot tell, exact decides (a miss)', 0.99, 'exact'],
+    ['just beyond the bound, outside: a certain miss in double', 1.01, 'double'],
+  ] as const)('%s', (_, factor, by) => {
+    const r = trace(1 + factor * epsL(1, 100), 100);
+    expect(r.decidedBy).toBe(by);
+    expect(r.hit).toBe(false);
+  });
+  test('with |f| = l̂ (z0 = 0, ε_l ≈ 16u, so γ(4)·l̂ is a quarter of it): 14u outside refused, 18u certified', () => {
+    // x0 = 1 + 2k·u is a double; R − l̂ = −2k·u exactly.
+    expect(trace(1 + 14 * u, 0).decidedBy).toBe('exact');
+    expect(trace(1 + 18 * u, 0).decidedBy).toBe('double');
+  });
+  test.each([
+    ['R − l̂ just under 64·ε_l: tier 1 has no bracket on the gap, tier 2 decides', 0.99, 'double-double'],
+    ['R − l̂ just over 64·ε_l: tier 1 bounds t (maxUlps ∞ keeps any bound)', 1.01, 'double'],
+  ] as const)('%s', (_, factor, by) => {
+    const r = trace(1 - factor * 64 * epsL(1, 100), 100, Infinity);
+    expect(r.hit).toBe(true);
+    expect(r.decidedBy).toBe(by);
+  });
+});
+
+// The edge functions' certificate (robustTriangle.ts): |Û − U| ≤ u|Û| + err0 with
+// err0 = (1 + γ(17))(u·n_S² + 2n_S·E_S + 2E_S²), E_S = u(1 + γ(8))(n_S + M0 + 2z_S),
+// and a sign certain when |Û| > err0(1 + 2u). A ray along −z at (0.25, 0.75 − δ) over
+// the triangle (0,0,0), (1,0,0), (0,1,0): the shear is exact (S = 0) and the edge
+// function of b–c is exactly δ, the others 0.25·… clear of their bounds.
+describe("tier 1's edge-sign certificate at its threshold", () => {
+  const T = tri(v(0, 0, 0), v(1, 0, 0), v(0, 1, 0));
+  const lim = (x: number, y: number) => {
+    // The sheared coordinates are the translated ones (a − e, b − e, c − e), z = 1 each.
+    const pts = [
+      [0 - x, 0 - y],
+      [1 - x, 0 - y],
+      [0 - x, 1 - y],
+    ];
+    const nS = pts.reduce((s, [p, q]) => s + Math.abs(p) + Math.abs(q), 0);
+    const zS = 3;
+    const M0 = nS + zS;
+    const ES = u * (1 + gamma(8)) * (nS + M0 + 2 * zS);
+    return (1 + gamma(17)) * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) * (1 + 2 * u);
+  };
+  test.each([
+    ['just inside the bound (inside the triangle): exact decides, a hit', 0.95, 'exact', true],
+    ['just beyond it, inside: certain, decided without exact', 1.05, 'not exact', true],
+    ['just inside the bound, outside: exact decides, a miss', -0.95, 'exact', false],
+    ['just beyond it, outside: a certain miss in double', -1.05, 'double', false],
+  ] as const)('%s', (_, factor, by, hit) => {
+    const x = 0.25;
+    const L = lim(x, 0.75);
+    // δ a multiple of 2⁻⁵²: y = 0.75 − δ, U = 1 − x − y = δ exactly.
+    const delta = Math.round((factor * L) / 2 ** -52) * 2 ** -52;
+    const y = 0.75 - delta;
+    expect(1 - x - y).toBe(delta);
+    const r = traceTriangle(ray(v(x, y, 1), v(0, 0, -1)), T, { method: 'robust' });
+    if (by === 'not exact') expect(r.decidedBy).not.toBe('exact');
+    else expect(r.decidedBy).toBe(by);
+    expect(r.hit).toBe(hit);
+    expect(traceTriangle(ray(v(x, y, 1), v(0, 0, -1)), T, { method: 'exact' }).hit).toBe(hit);
+  });
+});
