@@ -532,7 +532,7 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
     t = sphereExactOne(rays, i, spheres, j, tMin, tMax, s);
     if (steps) {
       s.decidedBy = 'exact';
-      s.tBound = t === Infinity ? NaN : 0.5 * ulpOf(t);
+      s.tBound = t === Infinity ? NaN : roundedBound(t);
     }
   } else if (steps) {
     s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
@@ -570,9 +570,16 @@ export function ulpOf(t: number): number {
   const a = Math.abs(t);
   if (!(a < Infinity)) return NaN;
   if (a < 2 ** -1022) return 2 ** -1074;
-  // 2^⌊log₂ a⌋, corrected for Math.log2's rounding at the binade's ends.
-  let p = 2 ** Math.floor(Math.log2(a));
+  // 2^⌊log₂ a⌋, corrected for Math.log2's rounding at the binade's ends (it
+  // returns 1024 just below 2^1024).
+  let p = 2 ** Math.min(Math.floor(Math.log2(a)), 1023);
   if (p > a) p /= 2;
-  else if (2 * p <= a) p *= 2;
+  else if (p < 2 ** 1023 && 2 * p <= a) p *= 2;
   return p * 2 ** -52;
 }
+
+/**
+ * The bound of a correctly rounded t: half an ulp, or the smallest subnormal
+ * where half of one is not a double.
+ */
+export const roundedBound = (t: number) => Math.max(0.5 * ulpOf(t), 2 ** -1074);

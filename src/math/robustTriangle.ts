@@ -47,7 +47,7 @@
 
 import { bit } from './bits';
 import { triangleExactOne } from './exact';
-import { acceptFactor, checkMaxUlps, DEFAULT_MAX_ULPS, ulpOf } from './robust';
+import { acceptFactor, checkMaxUlps, DEFAULT_MAX_ULPS, roundedBound } from './robust';
 import type { TriangleSteps } from './types';
 
 const u = 2 ** -53;
@@ -599,7 +599,7 @@ function triangleOne(
     if (s !== undefined) {
       s.decidedBy = 'exact';
       // a correctly rounded t is within half an ulp of the exact one
-      s.tBound = tk === Infinity ? NaN : 0.5 * ulpOf(tk);
+      s.tBound = tk === Infinity ? NaN : roundedBound(tk);
     }
   } else if (s !== undefined) {
     // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
