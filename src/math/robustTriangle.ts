@@ -337,6 +337,13 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number): void
  * exact edges, and one u for |p| against the exact product: γ(5).
  */
 const NORMAL_1 = gamma(5);
+/**
+ * |p* − a| from ρ̂ in tier 1: ρ̂ᵢ's roundings, u(2 + u)|ρ̂ᵢ| + 2u|βᵢ| (RES_NR's note), give PA_RHO =
+ * 1 + 4u of |ρ̂ᵢ| and, with |βᵢ| ≤ (1 + u)(2⁻²⁶|t_h||dᵢ| + 2u(|t_h dᵢ| + |ρ̂ᵢ|)), PA_TH = 2⁻²⁴·u of
+ * |t_h||dᵢ| (2u(1 + u)(2⁻²⁶ + 2u) ≤ 2⁻²⁴u). 1/(1 − K) ≤ 1 + 2K for K < ½.
+ */
+const PA_RHO = 1 + 4 * u,
+  PA_TH = 2 ** -24 * u;
 /** n̂·d in double: γ(3) of Σ|n̂ᵢdᵢ| (three products, two sums), one more for the magnitudes' own products: γ(4). */
 const DEN_1 = gamma(4);
 /**
@@ -569,15 +576,21 @@ function triangleOne(
       const tErr = th - (t - w) + (delta - w);
       const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
       const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
-      // The plane's shift from δn: |δn·(p − a)| with p inside the triangle.
+      // The plane's shift from δn: X = |τ̂ − t*| = |δn·(p* − a)|/|n̂·d| for the computed
+      // plane's root τ̂ and the exact hit p*, with |δnᵢ| ≤ NORMAL_1·Nᵢ. p* − a = ρ + (t* − t_h)d
+      // (ρ = e + t_h d − a, within PA_RHO·|ρ̂ᵢ| + PA_TH·|t_h||dᵢ| of ρ̂), and |t* − t_h| ≤ X + |δ̂| +
+      // errDelta, so X ≤ c·(Σ Nᵢ|ρ̂ᵢ|PA_RHO + (|δ̂| + errDelta + PA_TH|t_h|)·Σ Nᵢ|dᵢ|)/(1 − K) with
+      // c = NORMAL_1/|n̂·d| and K = c·Σ Nᵢ|dᵢ| (< ½ required).
+      const N1 = Math.abs(p1) + Math.abs(q1),
+        N2 = Math.abs(p2) + Math.abs(q2),
+        N3 = Math.abs(p3) + Math.abs(q3);
+      const cN = NORMAL_1 * ONE_UP * ainv;
+      const K = cN * (N1 * Math.abs(dx) + N2 * Math.abs(dy) + N3 * Math.abs(dz));
       const errPlane =
-        NORMAL_1 *
-        ((Math.abs(p1) + Math.abs(q1)) * Math.max(Math.abs(e1x), Math.abs(e2x)) +
-          (Math.abs(p2) + Math.abs(q2)) * Math.max(Math.abs(e1y), Math.abs(e2y)) +
-          (Math.abs(p3) + Math.abs(q3)) * Math.max(Math.abs(e1z), Math.abs(e2z))) *
-        ONE_UP *
-        ainv;
-      tk = ok1 ? t + 0 : NaN;
+        (cN * (N1 * Math.abs(rx) + N2 * Math.abs(ry) + N3 * Math.abs(rz)) * PA_RHO +
+          K * (Math.abs(delta) + errDelta + PA_TH * ath)) *
+        (1 + 2 * K);
+      tk = ok1 && K < 0.5 ? t + 0 : NaN;
       let e = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
       if (!(e <= accept * (Math.abs(tk) - e) || tk + e < tMin || tk - e > tMax)) {
         planeT(rays, ri, tris, pj);
