@@ -121,6 +121,17 @@ const P_SQUARES = gamma(4);
  * the magnitudes Σ|ŵᵢ||pᵢ| ≤ |t̂|·M and Σŵᵢ² ≤ S within γ(4).
  */
 const P_EPS = (2 * u + 2 * u * gamma(3) * (1 + u)) * (1 + gamma(4));
+/**
+ * Tier 1's residual with f = e − c's rounding left in: |flᵢ| ≤ u|f̂ᵢ| ≤ u(1 + u)(|ŵᵢ| + |pᵢ|) adds
+ * 2u(1 + u)·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|) through 2ŵ·fl, and the correction's evaluation goes.
+ */
+const P_EPS_RAW = (4 * u + 2 * u * u) * (1 + gamma(4));
+/**
+ * maxUlps from which tier 1 leaves f's rounding uncompensated: its bound about
+ * doubles, which at 16 ulps and more still certifies nearly every hit of the
+ * benchmark's scene, for 15 fewer operations per hit.
+ */
+const COMPENSATE_BELOW = 16;
 /** Tier 1's residual: the dropped (fl + ε)² ≤ 8u²(1 + u)²·Σ(pᵢ² + ŵᵢ²), Σpᵢ² ≤ t̂²Â(1 + γ(6)): within γ(8). */
 const P_SECOND = 8 * u * u * (1 + gamma(8));
 /** Tier 1's d·w: the dot product's γ(3) of Σ|dᵢŵᵢ| ≤ M(1 + u). */
@@ -351,7 +362,7 @@ const PERP_V_CHEAP = PERP_V * (1 + gamma(4)) * 0.5;
 const BLOCK = 256;
 const SURVIVORS = new Int32Array(BLOCK);
 /** The kernel's parameters for sphereOne: [tMin, tMax, acceptance factor] (doubles passed as arguments would be boxed). */
-const PARAMS = new Float64Array(3);
+const PARAMS = new Float64Array(4);
 
 export function sphereRobust(
   rays: Float64Array,
@@ -366,6 +377,7 @@ export function sphereRobust(
   PARAMS[0] = tMin;
   PARAMS[1] = tMax;
   PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
+  PARAMS[3] = maxUlps < COMPENSATE_BELOW ? 1 : 0;
   // A trace (steps) runs the full path, the filter skipped.
   const all = s !== undefined ? 1 : 0;
   let hits = 0;
@@ -407,6 +419,8 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
   const tMin = PARAMS[0],
     tMax = PARAMS[1],
     accept = PARAMS[2];
+  const compensate = PARAMS[3] === 1;
+  const pEps = compensate ? P_EPS : P_EPS_RAW;
   const steps = s !== undefined;
   const dx = rays[i + 3],
     dy = rays[i + 4],
@@ -452,13 +466,19 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
       // A·g from tier 1's bracket when R − l̂ clears GAP_MARGIN·ε_l, else 0 (then tier 1
       // certifies nothing: tier 2 brackets g itself).
       const agLo = r - l > GAP_MARGIN * el ? 2 * sq * GAP_LO : 0;
-      // f = e − c's rounding errors (Knuth's TwoSum), for the residual.
-      let b = fx - rays[i];
-      const flx = rays[i] - (fx - b) + (-spheres[j] - b);
-      b = fy - rays[i + 1];
-      const fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
-      b = fz - rays[i + 2];
-      const flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
+      // f = e − c's rounding errors (Knuth's TwoSum), for the residual, when maxUlps is
+      // tight enough to need them (COMPENSATE_BELOW); else counted in P_EPS_RAW.
+      let flx = 0,
+        fly = 0,
+        flz = 0;
+      if (compensate) {
+        let b = fx - rays[i];
+        flx = rays[i] - (fx - b) + (-spheres[j] - b);
+        b = fy - rays[i + 1];
+        fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
+        b = fz - rays[i + 2];
+        flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
+      }
       // The smaller root, then the larger only when the smaller is before tMin.
       for (let side = -1; side <= 1; side += 2) {
         const start = (side < 0 === h >= 0 ? q / A : C / q) + 0;
@@ -469,7 +489,7 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
           wz = fz + start * dz;
         const S = wx * wx + wy * wy + wz * wz;
         const Pm = S - rr;
-        const P = Pm + 2 * (wx * flx + wy * fly + wz * flz);
+        const P = compensate ? Pm + 2 * (wx * flx + wy * fly + wz * flz) : Pm;
         const mx = dx * wx,
           my = dy * wy,
           mz = dz * wz;
@@ -484,7 +504,7 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
             u * rr +
             u * Math.abs(Pm) +
             u * Math.abs(P) +
-            P_EPS * (at * M + S) +
+            pEps * (at * M + S) +
             P_SECOND * (at * at * A + S) +
             UNDERFLOW) *
           BOUND_UP;

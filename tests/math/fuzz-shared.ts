@@ -10,8 +10,9 @@
 //   (or its tPlane), the point is e + t·d and the normal (p − c)/R as the
 //   contract defines them; a miss has t, point and normal NaN;
 // - t0 ≤ t1 whenever both are numbers; A ≥ 0, and on inputs whose
-//   magnitudes keep every product finite (|x| ≤ 1e100) each of A, B, C, the
-//   discriminant and the distance is a real number, not NaN;
+//   magnitudes keep every product finite (|x| ≤ 1e60) each of A, B, C, the
+//   discriminant and the distance is a real number, not NaN (cramer's M with
+//   |x| ≤ 1e100);
 // - robust: decidedBy names a tier on valid input; a hit's tBound ≥ 0 with
 //   tBoundUlps ≤ maxUlps, NaN otherwise and for every other method;
 // - the verdict agrees with `exact` wherever the method's stated bound
@@ -72,6 +73,9 @@ export const anyMaxUlps = fc.oneof(
 
 /** Every coordinate within ±1e100 (or 0 beyond ±1e-100): products of a few stay finite and normal. */
 export const tame = (xs: number[]) => xs.every((x) => x === 0 || (Math.abs(x) > 1e-100 && Math.abs(x) < 1e100));
+
+/** Every input within ±1e60 (or 0 beyond ±1e-60): polynomials of degree 4 in them stay finite. */
+const moderate = (xs: number[]) => xs.every((x) => x === 0 || (Math.abs(x) > 1e-60 && Math.abs(x) < 1e60));
 
 const RANGE_REASON = REASONS[BAD_RANGE];
 const reason = (code: number) => (code === OK ? undefined : REASONS[code]);
@@ -161,7 +165,8 @@ export function checkSphere(
     return;
   }
   expect(t.A >= 0, `A ≥ 0 ${msg}`).toBe(true);
-  if (tame([...e, ...d, ...c, R]) && (method === 'exact' || method === 'robust' || tame([t.A]))) {
+  // Δ is of degree 4: with every input within ±1e60 no product overflows.
+  if (moderate([...e, ...d, ...c, R])) {
     for (const x of [t.A, t.B, t.C, t.discriminant]) expect(Number.isFinite(x), `A, B, C, Δ real ${msg}`).toBe(true);
     if (method !== 'textbook') expect(t.perpDistance >= 0, `|l| ≥ 0 ${msg}`).toBe(true);
   }

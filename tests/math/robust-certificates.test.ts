@@ -157,21 +157,31 @@ function sceneTriangleHits(m: number, count: number) {
 const JUST = 1e-9;
 
 describe('the acceptance rule at its threshold', () => {
-  test('sphere tier 1 (double): kept just above m*, refused just below (tier 2 decides)', () => {
-    const hits = sceneSphereHits(64, 300).filter((h) => h.by === 'double' && threshold(h.t, h.E) > 1 + 1e-6);
-    expect(hits.length).toBeGreaterThan(200);
-    const r = createSphereTrace();
-    for (const h of hits.slice(0, 60)) {
-      const ms = threshold(h.t, h.E);
-      traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 + JUST) }, r);
-      expect(r.decidedBy).toBe('double');
-      expect(r.t).toBe(h.t);
-      expect(r.tBound).toBe(h.E);
-      traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
-      expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
-      expect(r.hit).toBe(true);
-    }
-  });
+  // (maxUlps below 16 and from 16 on, tier 1 bounds t differently: f = e − c compensated or not;
+  // each regime's threshold is tested within it.)
+  test.each([
+    [4, 1, 16, 200],
+    [64, 16, Infinity, 3],
+  ])(
+    'sphere tier 1 (double) at maxUlps %i: kept just above m*, refused just below (tier 2 decides)',
+    (m, lo, hi, many) => {
+      const hits = sceneSphereHits(m, 300).filter(
+        (h) => h.by === 'double' && threshold(h.t, h.E) > lo * (1 + 1e-6) && threshold(h.t, h.E) < hi * (1 - 1e-6),
+      );
+      expect(hits.length).toBeGreaterThan(many);
+      const r = createSphereTrace();
+      for (const h of hits.slice(0, 60)) {
+        const ms = threshold(h.t, h.E);
+        traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 + JUST) }, r);
+        expect(r.decidedBy).toBe('double');
+        expect(r.t).toBe(h.t);
+        expect(r.tBound).toBe(h.E);
+        traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
+        expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
+        expect(r.hit).toBe(true);
+      }
+    },
+  );
 
   test('sphere tier 2 (double-double): kept just above m*, refused just below (exact decides)', () => {
     // Tier 2's bound exceeds one ulp only where its bracket on the root is wide: huge spheres
@@ -252,10 +262,17 @@ describe("tier 1's line certificate at its threshold", () => {
     expect(r.decidedBy).toBe(by);
     expect(r.hit).toBe(false);
   });
-  test('with |f| = l̂ (z0 = 0, ε_l ≈ 16u, so γ(4)·l̂ is a quarter of it): 14u outside refused, 18u certified', () => {
-    // x0 = 1 + 2k·u is a double; R − l̂ = −2k·u exactly.
-    expect(trace(1 + 14 * u, 0).decidedBy).toBe('exact');
-    expect(trace(1 + 18 * u, 0).decidedBy).toBe('double');
+  test('with |f| = l̂ (z0 = 0): ε_l = (γ(12)(1 + γ(3)) + γ(4))·l̂ is 16u and a hair for l̂ just under 1, so l̂ − R = 16u is refused and 17u certified', () => {
+    // R = 1 − 20u and x0 = R + k·u, both doubles (spacing u below 1); the origin outside, the line missing.
+    const R = 1 - 20 * u;
+    const at = (k: number) => {
+      const r = traceSphere(ray(v(R + k * u, 0, 0), v(0, 0, -1)), sphere(v(0, 0, 0), R), { method: 'robust' });
+      expect(r.hit).toBe(false);
+      expect(r.perpDistance - R).toBe(k * u);
+      return r.decidedBy;
+    };
+    expect(at(16)).toBe('exact');
+    expect(at(17)).toBe('double');
   });
   test.each([
     ['R − l̂ just under 64·ε_l: tier 1 has no bracket on the gap, tier 2 decides', 0.99, 'double-double'],
@@ -304,5 +321,119 @@ describe("tier 1's edge-sign certificate at its threshold", () => {
     else expect(r.decidedBy).toBe(by);
     expect(r.hit).toBe(hit);
     expect(traceTriangle(ray(v(x, y, 1), v(0, 0, -1)), T, { method: 'exact' }).hit).toBe(hit);
+  });
+});
+
+// The kernel's pass-1 filter (robust.ts, PERP_V) drops lines whose computed
+// distance clears R by its bound. Far spheres grazed from inside within that
+// bound: exact hits them, stable's computed distance says outside, and the
+// kernel must keep every hit.
+describe("the kernel's clear-miss filter keeps exact's hits where the computed distance lies", () => {
+  test('spheres of radius 1 about 10⁶ away, rays passing 10⁻¹³ to 10⁻⁹ inside or outside the rim', () => {
+    const n = 800;
+    const rays = new Float64Array(6 * n),
+      spheres = new Float64Array(4 * n);
+    for (let k = 0; k < n; k++) {
+      // d = (3, 4, 12) (|d| = 13) and the origin offset from the centre's line by (1 − δ) along
+      // (0.8, −0.6, 0) ⊥ d: |l| = 1 − δ up to the origin's rounding (~10⁻¹⁰), R = 1.
+      const c = [1e6 + 0.37 * k, 3e5 - 7.1 * k, 2e5 + 11.3 * k];
+      const delta = (k % 2 ? 1 : -1) * 10 ** (-13 + (4 * (k >> 1)) / (n >> 1));
+      const L = 1e6 * (1 + k / n);
+      const e = [0, 1, 2].map((i) => c[i] - (L * [3, 4, 12][i]) / 13 + (1 - delta) * [0.8, -0.6, 0][i]);
+      rays.set([...e, 3, 4, 12], 6 * k);
+      spheres.set([...c, 1], 4 * k);
+    }
+    const out = new Float64Array(n);
+    intersectSpheres(rays, spheres, out, { method: 'robust' });
+    let lying = 0;
+    const x = createSphereTrace(),
+      st = createSphereTrace();
+    for (let k = 0; k < n; k++) {
+      const rs = ray(P(rays, 6 * k), P(rays, 6 * k + 3));
+      const sp = sphere(P(spheres, 4 * k), 1);
+      traceSphere(rs, sp, { method: 'exact' }, x);
+      traceSphere(rs, sp, { method: 'stable' }, st);
+      if (x.hit && st.perpDistance > 1) lying++;
+      expect(out[k] !== Infinity, `case ${k}`).toBe(x.hit);
+    }
+    // the family reaches the filter's margin: hits whose double distance exceeds R
+    expect(lying).toBeGreaterThan(5);
+  });
+});
+
+// Tier 1's E as robust.ts states it, written out again from its comments: for
+// stable's root t̂ on side σ, P̂ = fl(fl(S − R²) + 2ŵ·fl) with ŵ = fl(f̂ +
+// fl(t̂d)); errP = (γ(4)S + u·rr + u|Pm| + u|P̂| + P_EPS(|t̂|M + S) + 8u²(1 +
+// γ(8))(t̂²A + S) + η)(1 + γ(17)); errDot = (γ(3)(1 + u')M + 2u(1 + u)(1 +
+// γ(4))(|t̂|A + M) + η)(1 + γ(17)); E = 2(|P̂| + errP)/((2(σd̂·ŵ − errDot) +
+// 2√discQ·(63/64)(1 − γ(6)))(1 − γ(4)))·(1 + γ(17)). P_EPS is (2u + 2uγ(3)(1 +
+// u))(1 + γ(4)) with f = e − c compensated (maxUlps < 16) and (4u + 2u²)(1 +
+// γ(4)) without. A dropped term or a changed count moves E by far more than
+// the 1e-12 allowed here for the order of evaluation.
+describe("tier 1's bound, restated", () => {
+  const eta = 64 * 2 ** -1074;
+  const up = 1 + gamma(17);
+  function E1(
+    rs: ReturnType<typeof ray>,
+    sp: ReturnType<typeof sphere>,
+    t: number,
+    side: number,
+    discQ: number,
+    compensated: boolean,
+  ) {
+    const [ox, oy, oz] = [rs.origin.x, rs.origin.y, rs.origin.z];
+    const [dx, dy, dz] = [rs.direction.x, rs.direction.y, rs.direction.z];
+    const [cx, cy, cz, r] = [sp.center.x, sp.center.y, sp.center.z, sp.radius];
+    const two = (a: number, b: number) => {
+      const s = a - b,
+        w = s - a;
+      return a - (s - w) + (-b - w);
+    };
+    const fx = ox - cx,
+      fy = oy - cy,
+      fz = oz - cz;
+    const [flx, fly, flz] = compensated ? [two(ox, cx), two(oy, cy), two(oz, cz)] : [0, 0, 0];
+    const wx = fx + t * dx,
+      wy = fy + t * dy,
+      wz = fz + t * dz;
+    const S = wx * wx + wy * wy + wz * wz,
+      rr = r * r,
+      Pm = S - rr;
+    const Ph = Pm + 2 * (wx * flx + wy * fly + wz * flz);
+    const m = [dx * wx, dy * wy, dz * wz];
+    const sd = side * (m[0] + m[1] + m[2]);
+    const M = Math.abs(m[0]) + Math.abs(m[1]) + Math.abs(m[2]);
+    const A = dx * dx + dy * dy + dz * dz;
+    const at = Math.abs(t);
+    const pEps = compensated
+      ? (2 * u + 2 * u * gamma(3) * (1 + u)) * (1 + gamma(4))
+      : (4 * u + 2 * u * u) * (1 + gamma(4));
+    const errP =
+      (gamma(4) * S +
+        u * rr +
+        u * Math.abs(Pm) +
+        u * Math.abs(Ph) +
+        pEps * (at * M + S) +
+        8 * u * u * (1 + gamma(8)) * (at * at * A + S) +
+        eta) *
+      up;
+    const errDot = (gamma(3) * (1 + gamma(1)) * M + 2 * u * (1 + u) * (1 + gamma(4)) * (at * A + M) + eta) * up;
+    const agLo = 2 * Math.sqrt(discQ) * (1 - 1 / 64) * (1 - gamma(6));
+    return ((2 * (Math.abs(Ph) + errP)) / ((2 * (sd - errDot) + agLo) * (1 - gamma(4)))) * up;
+  }
+  test.each([4, 64])('maxUlps %i: the reported tBound of every hit tier 1 decides', (m) => {
+    const sc = makeScene(600);
+    const r = createSphereTrace();
+    let n = 0;
+    for (let k = 0; k < sc.n; k++) {
+      const rs = ray(P(sc.sphereRays, 6 * k), P(sc.sphereRays, 6 * k + 3));
+      const sp = sphere(P(sc.spheres, 4 * k), sc.spheres[4 * k + 3]);
+      traceSphere(rs, sp, { method: 'robust', maxUlps: m }, r);
+      if (!r.hit || r.decidedBy !== 'double') continue;
+      const E = E1(rs, sp, r.t, r.root === 0 ? -1 : 1, r.discriminant / 4, m < 16);
+      expect(Math.abs(E - r.tBound), `case ${k}`).toBeLessThanOrEqual(1e-12 * E);
+      n++;
+    }
+    expect(n).toBeGreaterThan(150);
   });
 });
