@@ -344,6 +344,22 @@ const NORMAL_1 = gamma(5);
  */
 const PA_RHO = 1 + 4 * u,
   PA_TH = 2 ** -24 * u;
+/**
+ * Tier 1 uncompensated (maxUlps ≥ COMPENSATE_BELOW): ρ̂ᵢ = fl(fl(t₀dᵢ) − q̂ᵢ) errs by
+ * u|t₀dᵢ|(1 + u) + u|qᵢ| + u|ρ̂ᵢ| ≤ 2u(1 + 2u)|t₀||dᵢ| + 2u(1 + u)|ρ̂ᵢ| (|q̂ᵢ| ≤ (1 + u)(|t₀dᵢ| + |ρ̂ᵢ|)):
+ * RES_NR covers the second, RES_ND_RAW the first (with the magnitudes' γ(4)), PA_TH_RAW the
+ * first in |p* − a|.
+ */
+const RES_ND_RAW = 2 * u * (1 + 2 * u) * (1 + gamma(4)),
+  PA_TH_RAW = 2 * u * (1 + 4 * u);
+/**
+ * maxUlps from which tier 1 leaves a − e and t₀·d uncompensated: its bound
+ * grows by about 2u·|t|/cos θ, which at 64 ulps still certifies 97% of the
+ * benchmark scene's hits (99% compensated), for some 30 fewer operations per
+ * hit; at 16 it would send a tenth of the hits to tier 2 (measured), which
+ * costs more than it saves.
+ */
+const COMPENSATE_BELOW = 32;
 /** n̂·d in double: γ(3) of Σ|n̂ᵢdᵢ| (three products, two sums), one more for the magnitudes' own products: γ(4). */
 const DEN_1 = gamma(4);
 /**
@@ -362,7 +378,7 @@ const BLOCK = 256;
 const SURVIVORS = new Int32Array(BLOCK);
 const FLAGS = new Int32Array(BLOCK);
 /** The kernel's parameters for triangleOne: [tMin, tMax, acceptance factor] (doubles passed as arguments are boxed). */
-const PARAMS = new Float64Array(3);
+const PARAMS = new Float64Array(4);
 
 // Which tier decided.
 const TIER_DOUBLE = 0,
@@ -383,6 +399,7 @@ export function triangleRobust(
   PARAMS[0] = tMin;
   PARAMS[1] = tMax;
   PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
+  PARAMS[3] = maxUlps < COMPENSATE_BELOW ? 1 : 0;
   // A trace (steps) decides every ray in pass 2.
   const all = s !== undefined ? 1 : 0;
   const culling = cull ? 1 : 0;
@@ -490,6 +507,7 @@ function triangleOne(
   const tMin = PARAMS[0],
     tMax = PARAMS[1],
     accept = PARAMS[2];
+  const compensate = PARAMS[3] === 1;
   const pos = flags & 7,
     neg = (flags >> 3) & 7;
   let tk = Infinity;
@@ -512,16 +530,21 @@ function triangleOne(
       const ax = tris[pj],
         ay = tris[pj + 1],
         az = tris[pj + 2];
-      // q = a − e exactly, as qh + ql (TwoSum).
+      // q = a − e exactly, as qh + ql (TwoSum), when maxUlps needs it (COMPENSATE_BELOW).
       const qx = ax - ox,
         qy = ay - oy,
         qz = az - oz;
-      let w = qx - ax;
-      const qxl = ax - (qx - w) + (-ox - w);
-      w = qy - ay;
-      const qyl = ay - (qy - w) + (-oy - w);
-      w = qz - az;
-      const qzl = az - (qz - w) + (-oz - w);
+      let qxl = 0,
+        qyl = 0,
+        qzl = 0;
+      if (compensate) {
+        let w = qx - ax;
+        qxl = ax - (qx - w) + (-ox - w);
+        w = qy - ay;
+        qyl = ay - (qy - w) + (-oy - w);
+        w = qz - az;
+        qzl = az - (qz - w) + (-oz - w);
+      }
       // n̂ = ê1 × ê2 in double.
       const e1x = tris[pj + 3] - ax,
         e1y = tris[pj + 4] - ay,
@@ -549,15 +572,22 @@ function triangleOne(
       const t0 = (nx * qx + ny * qy + nz * qz) * inv;
       // n̂·d's sign certain and the magnitudes tame, else t is NaN (tier 2 or exact decide).
       const ok1 = aden > 4 * errDen && aden > DEN_MIN && Math.abs(t0) < TAME_T;
-      // t_h: t₀'s leading 26 bits, and d's halves: t_h·d_hᵢ and t_h·d_lᵢ are exact.
-      let z = SPLIT * t0;
-      const th = z - (z - t0);
-      z = SPLIT * dx;
-      const dxh = z - (z - dx);
-      z = SPLIT * dy;
-      const dyh = z - (z - dy);
-      z = SPLIT * dz;
-      const dzh = z - (z - dz);
+      // t_h: t₀'s leading 26 bits, and d's halves: t_h·d_hᵢ and t_h·d_lᵢ are exact (when
+      // compensating; else t_h = t₀ and d whole, the product's rounding counted).
+      let th = t0,
+        dxh = dx,
+        dyh = dy,
+        dzh = dz;
+      if (compensate) {
+        let z = SPLIT * t0;
+        th = z - (z - t0);
+        z = SPLIT * dx;
+        dxh = z - (z - dx);
+        z = SPLIT * dy;
+        dyh = z - (z - dy);
+        z = SPLIT * dz;
+        dzh = z - (z - dz);
+      }
       const rx = th * dxh - qx + (th * (dx - dxh) - qxl),
         ry = th * dyh - qy + (th * (dy - dyh) - qyl),
         rz = th * dzh - qz + (th * (dz - dzh) - qzl);
@@ -568,11 +598,11 @@ function triangleOne(
       const NR = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
       const an = Math.abs(nx) + Math.abs(ny) + Math.abs(nz);
       const ath = Math.abs(th);
-      const errF = (RES_NR * NR + RES_ND * ath * ND) * BOUND_UP + UNDERFLOW * (1 + an);
+      const errF = (RES_NR * NR + (compensate ? RES_ND : RES_ND_RAW) * ath * ND) * BOUND_UP + UNDERFLOW * (1 + an);
       // One Newton step: the residual is linear, δ = −f̂/den up to f's and den's errors.
       const delta = -f * inv;
       const t = th + delta;
-      w = t - th;
+      const w = t - th;
       const tErr = th - (t - w) + (delta - w);
       const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
       const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
@@ -588,7 +618,7 @@ function triangleOne(
       const K = cN * (N1 * Math.abs(dx) + N2 * Math.abs(dy) + N3 * Math.abs(dz));
       const errPlane =
         (cN * (N1 * Math.abs(rx) + N2 * Math.abs(ry) + N3 * Math.abs(rz)) * PA_RHO +
-          K * (Math.abs(delta) + errDelta + PA_TH * ath)) *
+          K * (Math.abs(delta) + errDelta + (compensate ? PA_TH : PA_TH_RAW) * ath)) *
         (1 + 2 * K);
       tk = ok1 && K < 0.5 ? t + 0 : NaN;
       let e = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;

@@ -209,20 +209,29 @@ describe('the acceptance rule at its threshold', () => {
     expect(tested).toBeGreaterThan(5);
   });
 
-  test('triangle tier 1 (double): kept just above m*, refused just below (tier 2 decides)', () => {
-    const hits = sceneTriangleHits(64, 300).filter((h) => h.by === 'double' && threshold(h.t, h.E) > 1 + 1e-6);
-    expect(hits.length).toBeGreaterThan(200);
-    const r = createTriangleTrace();
-    for (const h of hits.slice(0, 60)) {
-      const ms = threshold(h.t, h.E);
-      traceTriangle(h.rs, h.tr, { method: 'robust', maxUlps: ms * (1 + JUST) }, r);
-      expect(r.decidedBy).toBe('double');
-      expect([r.t, r.tBound]).toEqual([h.t, h.E]);
-      traceTriangle(h.rs, h.tr, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
-      expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
-      expect(r.hit).toBe(true);
-    }
-  });
+  // (the triangle's tier 1 compensates a − e and t·d below maxUlps 32: two regimes again)
+  test.each([
+    [4, 1, 32, 120],
+    [64, 32, Infinity, 3],
+  ])(
+    'triangle tier 1 (double) at maxUlps %i: kept just above m*, refused just below (tier 2 decides)',
+    (m, lo, hi, many) => {
+      const hits = sceneTriangleHits(m, 300).filter(
+        (h) => h.by === 'double' && threshold(h.t, h.E) > lo * (1 + 1e-6) && threshold(h.t, h.E) < hi * (1 - 1e-6),
+      );
+      expect(hits.length).toBeGreaterThan(many);
+      const r = createTriangleTrace();
+      for (const h of hits.slice(0, 60)) {
+        const ms = threshold(h.t, h.E);
+        traceTriangle(h.rs, h.tr, { method: 'robust', maxUlps: ms * (1 + JUST) }, r);
+        expect(r.decidedBy).toBe('double');
+        expect([r.t, r.tBound]).toEqual([h.t, h.E]);
+        traceTriangle(h.rs, h.tr, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
+        expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
+        expect(r.hit).toBe(true);
+      }
+    },
+  );
 
   test('maxUlps 1: every scene hit still certified, most by tier 2; maxUlps 64: nearly all by tier 1', () => {
     const one = sceneSphereHits(1, 300);
