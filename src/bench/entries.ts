@@ -2,6 +2,7 @@
 // precision with a kernel) and turning timings into report entries with the
 // hard-case error figures, three.js included.
 import {
+  batchCombinations,
   intersectSpheres,
   intersectTriangles,
   type Precision,
@@ -19,23 +20,17 @@ export type Contender = { method: string; precision: Precision; maxUlps?: number
 
 /** robust's error knob, drawn as one curve: t certified within 1, 4, 16 and 64 ulps. */
 export const ROBUST_ULPS = [1, 4, 16, 64];
-const robustAt = ROBUST_ULPS.map((maxUlps) => ({ method: 'robust', precision: 'float64' as Precision, maxUlps }));
 
-export const SPHERE_CONTENDERS: Contender[] = [
-  { method: 'textbook', precision: 'float64' },
-  { method: 'stable', precision: 'float64' },
-  ...robustAt,
-  { method: 'textbook', precision: 'float32' },
-  { method: 'stable', precision: 'float32' },
-];
+/**
+ * Every sphere method × precision with a batch kernel (the registry's), float64
+ * first, robust at each point of its error knob.
+ */
+const withKnob = (cs: Contender[]): Contender[] =>
+  cs.flatMap((c) => (c.method === 'robust' ? ROBUST_ULPS.map((maxUlps) => ({ ...c, maxUlps })) : [c]));
+export const SPHERE_CONTENDERS: Contender[] = withKnob(batchCombinations('sphere'));
 
-export const TRIANGLE_CONTENDERS: Contender[] = [
-  ...['cramer', 'moller-trumbore', 'watertight'].flatMap((method) => [
-    { method, precision: 'float64' as Precision },
-    { method, precision: 'float32' as Precision },
-  ]),
-  ...robustAt,
-];
+/** Every triangle method × precision with a batch kernel, float64 first, robust at 1, 4, 16, 64 ulps. */
+export const TRIANGLE_CONTENDERS: Contender[] = withKnob(batchCombinations('triangle'));
 
 export const label = (m: Contender) =>
   m.maxUlps === undefined ? `${m.method} ${m.precision}` : `${m.method} ${m.precision} ≤${m.maxUlps} ulps`;

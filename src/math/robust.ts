@@ -57,6 +57,9 @@ export function checkMaxUlps(maxUlps: unknown): number {
   return maxUlps;
 }
 
+/** options.maxUlps as the kernels take it: the default when absent, else checked (a RangeError when not a number ≥ 1). */
+export const resolveMaxUlps = (maxUlps: unknown) => (maxUlps === undefined ? DEFAULT_MAX_ULPS : checkMaxUlps(maxUlps));
+
 /**
  * The acceptance factor m·u·(1 − γ(3)): t is kept when E ≤ factor·(|t| − E);
  * the factor's own rounding, the difference's and the product's are the three
