@@ -3,16 +3,22 @@
 // what its bound needs. Every bound is an upper bound on the distance to the
 // exact value computed from the given doubles, in pbrt's γ(n) vocabulary
 // (u = 2⁻⁵³, γ(n) = n·u/(1 − n·u) bounds the relative error of a chain of n
-// roundings; Pharr, Jakob and Humphreys, pbrt-v4 §6.8). Tiers:
+// roundings; Pharr, Jakob and Humphreys, pbrt-v4 §6.8). The kernel runs in
+// blocks (as the kernels issue's fast stable does): a branch-free,
+// division-free pass drops the lines that certainly pass outside (|A·f −
+// h·d| > A·(R + PERP_V·|f|)), then the survivors, mostly hits, are decided
+// one by one. Tiers:
 //
 // 1. double, stable's arithmetic (sphere.ts). The line's verdict is certain
-//    when |R − |l̂|| > ε_l (PERP_F, PERP_L below); most misses end here, before
-//    the square roots. For a root t̂ of stable's the residual P(t̂) =
-//    |f + t̂d|² − R² is evaluated in double with f = e − c compensated
-//    (TwoSum) and every other rounding counted; P′(t̂) = 2d·w gives the side
-//    of the root (P′ < 0 before the midpoint), and since
-//    P(t̂) = A·x·(x + σg) with x = t̂ − t* and g the gap between the roots,
-//    |x| = 2|P|/(σP′ + A·g) ≤ E. t̂ is kept when E certifies maxUlps.
+//    when |R − |l̂|| > ε_l (PERP_F, PERP_L below). For a root t̂ of stable's the
+//    residual P(t̂) = |f + t̂d|² − R² is evaluated in double with every
+//    rounding counted, f = e − c compensated (TwoSum) below maxUlps 16 and
+//    its rounding counted instead from 16 on; P′(t̂) = 2d·w gives the side of
+//    the root (P′ < 0 before the midpoint), and since P(t̂) = A·x·(x + σg)
+//    with x = t̂ − t* and g the gap between the roots, |x| = 2|P|/(σP′ + A·g)
+//    ≤ E, A·g bracketed from ε_l (GAP_MARGIN). t̂ is kept when E certifies
+//    maxUlps (measured on the benchmark's scene: 81% of hits at 4 ulps, 98%
+//    at 16, 99.8% at 64; every hit at 1 ulp goes on to tier 2).
 // 2. double-double, when tier 1's E is too wide: one Newton step on P from
 //    stable's root with the residual formed almost error-free (TwoSum,
 //    Dekker/Veltkamp TwoProduct — JavaScript has no FMA — as in Shewchuk 1997,
