@@ -23,8 +23,13 @@
 //   residual carries only roundings of the small vector e + t_h d − a; the
 //   residual is linear, so the step lands on the computed plane's root up to
 //   that evaluation error over |n̂·d|; the normal's own error moves the plane
-//   by at most |δn·(p − a)|/|n·d| with p inside the triangle. The step's
-//   rounding is known exactly (TwoSum).
+//   by at most |δn·(p* − a)|/|n·d|, |p* − a| bounded from the residual vector
+//   itself. The step's rounding is known exactly (TwoSum). From maxUlps 32 on,
+//   a − e and t₀·d are left uncompensated, their roundings counted. Measured
+//   on the benchmark's scene: tier 1 keeps 24% of the hits at 1 ulp, 74% at 4,
+//   94% at 16, 97% at 64.
+// The kernel runs in blocks: tier 1's signs over a block first (certain
+//   misses end there), then the survivors one by one.
 // Tier 2 (hits whose tier-1 bound is too wide): t. e1 = b − a and e2 = c − a
 //   are exact double-doubles (TwoSum); n = e1 × e2 is computed to ~106 bits
 //   (Dekker/Veltkamp TwoProduct) as n̂ + n_l. From t₀ one Newton step on the
