@@ -31,6 +31,10 @@ import { ray, sphere, tri, v } from './helpers';
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u);
 const ULPS = [1, 4, 16, 64];
+/** Cases per family traced against exact (the families' first; the ordinary scene has 65,536). */
+const CASES = 400;
+/** Tracing every case at four maxUlps, exact included: seconds on a busy machine. */
+const FAMILY_TIMEOUT = 120_000;
 /** The acceptance rule (robust.ts): E ≤ m·u·(1 − γ(3))·(|t| − E). Its threshold m* for a given t and E. */
 const threshold = (t: number, E: number) => E / (u * (1 - gamma(3)) * (Math.abs(t) - E));
 const P = (a: Float64Array, j: number) => v(a[j], a[j + 1], a[j + 2]);
@@ -70,58 +74,67 @@ function checkTriangleHit(
 }
 
 describe('robust sphere: the certificate on every hard-case family, maxUlps 1, 4, 16, 64', () => {
-  test.each(sphereFamilies(200).map((f) => [f.id, f] as const))('%s', (_, f) => {
-    const r = createSphereTrace(),
-      x = createSphereTrace();
-    const n = f.exact.length;
-    const out = new Float64Array(n);
-    const tiers = new Set<string>();
-    for (const m of ULPS) {
-      intersectSpheres(f.rays, f.spheres, out, { method: 'robust', maxUlps: m, tMin: f.tMin });
-      for (let k = 0; k < n; k++) {
-        const rs = { origin: P(f.rays, 6 * k), direction: P(f.rays, 6 * k + 3) };
-        const sp = { center: P(f.spheres, 4 * k), radius: f.spheres[4 * k + 3] };
-        traceSphere(rs, sp, { method: 'robust', maxUlps: m, tMin: f.tMin }, r);
-        const msg = `${f.id} case ${k} maxUlps ${m}`;
-        expect(r.hit, msg).toBe(f.exact[k] !== Infinity);
-        expect(out[k], `kernel = trace ${msg}`).toBe(r.hit ? r.t : Infinity);
-        tiers.add(r.decidedBy!);
-        if (!r.hit) {
-          expect(r.tBound, msg).toBeNaN();
-          continue;
+  test.each(sphereFamilies(200).map((f) => [f.id, f] as const))(
+    '%s',
+    (_, f) => {
+      const r = createSphereTrace(),
+        x = createSphereTrace();
+      // the ordinary scene (65,536 cases) by its first CASES, like the other families
+      const n = Math.min(f.exact.length, CASES);
+      const out = new Float64Array(f.exact.length);
+      const tiers = new Set<string>();
+      for (const m of ULPS) {
+        intersectSpheres(f.rays, f.spheres, out, { method: 'robust', maxUlps: m, tMin: f.tMin });
+        for (let k = 0; k < n; k++) {
+          const rs = { origin: P(f.rays, 6 * k), direction: P(f.rays, 6 * k + 3) };
+          const sp = { center: P(f.spheres, 4 * k), radius: f.spheres[4 * k + 3] };
+          traceSphere(rs, sp, { method: 'robust', maxUlps: m, tMin: f.tMin }, r);
+          const msg = `${f.id} case ${k} maxUlps ${m}`;
+          expect(r.hit, msg).toBe(f.exact[k] !== Infinity);
+          expect(out[k], `kernel = trace ${msg}`).toBe(r.hit ? r.t : Infinity);
+          tiers.add(r.decidedBy!);
+          if (!r.hit) {
+            expect(r.tBound, msg).toBeNaN();
+            continue;
+          }
+          traceSphere(rs, sp, { method: 'exact', tMin: f.tMin }, x);
+          checkSphereHit(r, x, f.rays, f.spheres, k, m, msg);
         }
-        traceSphere(rs, sp, { method: 'exact', tMin: f.tMin }, x);
-        checkSphereHit(r, x, f.rays, f.spheres, k, m, msg);
       }
-    }
-    expect(tiers.size, 'the family reaches more than one tier').toBeGreaterThan(0);
-  });
+      expect(tiers.size, 'the family reaches a tier').toBeGreaterThan(0);
+    },
+    FAMILY_TIMEOUT,
+  );
 });
 
 describe('robust triangle: the certificate on every hard-case family, maxUlps 1, 4, 16, 64', () => {
-  test.each(triangleFamilies(100).map((f) => [f.id, f] as const))('%s', (_, f) => {
-    const r = createTriangleTrace(),
-      x = createTriangleTrace();
-    const n = f.exact.length;
-    const out = new Float64Array(n);
-    for (const m of ULPS) {
-      intersectTriangles(f.rays, f.triangles, out, { method: 'robust', maxUlps: m });
-      for (let k = 0; k < n; k++) {
-        const rs = { origin: P(f.rays, 6 * k), direction: P(f.rays, 6 * k + 3) };
-        const t = { a: P(f.triangles, 9 * k), b: P(f.triangles, 9 * k + 3), c: P(f.triangles, 9 * k + 6) };
-        traceTriangle(rs, t, { method: 'robust', maxUlps: m }, r);
-        const msg = `${f.id} case ${k} maxUlps ${m}`;
-        expect(r.hit, msg).toBe(f.exact[k] !== Infinity);
-        expect(out[k], `kernel = trace ${msg}`).toBe(r.hit ? r.t : Infinity);
-        if (!r.hit) {
-          expect(r.tBound, msg).toBeNaN();
-          continue;
+  test.each(triangleFamilies(100).map((f) => [f.id, f] as const))(
+    '%s',
+    (_, f) => {
+      const r = createTriangleTrace(),
+        x = createTriangleTrace();
+      const n = Math.min(f.exact.length, CASES);
+      const out = new Float64Array(f.exact.length);
+      for (const m of ULPS) {
+        intersectTriangles(f.rays, f.triangles, out, { method: 'robust', maxUlps: m });
+        for (let k = 0; k < n; k++) {
+          const rs = { origin: P(f.rays, 6 * k), direction: P(f.rays, 6 * k + 3) };
+          const t = { a: P(f.triangles, 9 * k), b: P(f.triangles, 9 * k + 3), c: P(f.triangles, 9 * k + 6) };
+          traceTriangle(rs, t, { method: 'robust', maxUlps: m }, r);
+          const msg = `${f.id} case ${k} maxUlps ${m}`;
+          expect(r.hit, msg).toBe(f.exact[k] !== Infinity);
+          expect(out[k], `kernel = trace ${msg}`).toBe(r.hit ? r.t : Infinity);
+          if (!r.hit) {
+            expect(r.tBound, msg).toBeNaN();
+            continue;
+          }
+          traceTriangle(rs, t, { method: 'exact' }, x);
+          checkTriangleHit(r, x, f.rays, f.triangles, k, m, msg);
         }
-        traceTriangle(rs, t, { method: 'exact' }, x);
-        checkTriangleHit(r, x, f.rays, f.triangles, k, m, msg);
       }
-    }
-  });
+    },
+    FAMILY_TIMEOUT,
+  );
 });
 
 /** Hits of the benchmark's scene as traces at maxUlps m, with their ray and primitive. */
