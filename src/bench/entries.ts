@@ -15,15 +15,25 @@ import { median, type Contestant, type PairTiming } from './harness';
 import type { BenchScene } from './scene';
 import type { Entry } from './summary';
 
-export type Contender = { method: string; precision: Precision };
+/** A kernel to time: method and precision, and robust's certified bound on t (maxUlps, default 4). */
+export type Contender = { method: string; precision: Precision; maxUlps?: number };
 
-/** Every sphere method × precision with a batch kernel (the registry's), float64 first. */
-export const SPHERE_CONTENDERS: Contender[] = batchCombinations('sphere');
+/** robust's error knob, drawn as one curve: t certified within 1, 4, 16 and 64 ulps. */
+export const ROBUST_ULPS = [1, 4, 16, 64];
 
-/** Every triangle method × precision with a batch kernel, float64 first. */
-export const TRIANGLE_CONTENDERS: Contender[] = batchCombinations('triangle');
+/**
+ * Every sphere method × precision with a batch kernel (the registry's), float64
+ * first, robust at each point of its error knob.
+ */
+const withKnob = (cs: Contender[]): Contender[] =>
+  cs.flatMap((c) => (c.method === 'robust' ? ROBUST_ULPS.map((maxUlps) => ({ ...c, maxUlps })) : [c]));
+export const SPHERE_CONTENDERS: Contender[] = withKnob(batchCombinations('sphere'));
 
-export const label = (m: Contender) => `${m.method} ${m.precision}`;
+/** Every triangle method × precision with a batch kernel, float64 first, robust at 1, 4, 16, 64 ulps. */
+export const TRIANGLE_CONTENDERS: Contender[] = withKnob(batchCombinations('triangle'));
+
+export const label = (m: Contender) =>
+  m.maxUlps === undefined ? `${m.method} ${m.precision}` : `${m.method} ${m.precision} ≤${m.maxUlps} ulps`;
 
 /** One batch kernel over the ordinary scene, as a contestant for the harness (out receives the t's). */
 export function kernel(kind: 'sphere' | 'triangle', m: Contender, scene: BenchScene, out: Float64Array): Contestant {
@@ -64,7 +74,7 @@ export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTimin
       kind: 'sphere',
       mTestsPerS: sphereTimes[k].mTestsPerS,
       ratio: sphereTimes[k].ratio,
-      families: sf.map((f) => measure(f, m.method, m.precision)),
+      families: sf.map((f) => measure(f, m.method, m.precision, m.maxUlps)),
     }),
   );
   entries.push({
@@ -84,7 +94,7 @@ export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTimin
       kind: 'triangle',
       mTestsPerS: triangleTimes[k].mTestsPerS,
       ratio: triangleTimes[k].ratio,
-      families: tf.map((f) => measure(f, m.method, m.precision)),
+      families: tf.map((f) => measure(f, m.method, m.precision, m.maxUlps)),
     }),
   );
   return entries;

@@ -14,6 +14,7 @@
 // functions, which V8 will not inline (measured 2.4× slower for spheres).
 
 import { DEFAULT_PRECISION, DEFAULT_SPHERE_METHOD, DEFAULT_TRIANGLE_METHOD, kernelOf } from './registry';
+import { resolveMaxUlps } from './robust';
 import type { SphereMethod, TriangleMethod, TraceOptions } from './types';
 import { resolveRange } from './validate';
 
@@ -47,7 +48,7 @@ export function intersectSpheres(
     out.fill(Infinity, 0, n);
     return 0;
   }
-  return kernel(rays, spheres, out, n, range[0], range[1]);
+  return kernel(rays, spheres, out, n, range[0], range[1], undefined, resolveMaxUlps(options.maxUlps));
 }
 
 /** t per ray–triangle pair into out (+Infinity for a miss); returns the hit count. */
@@ -68,5 +69,15 @@ export function intersectTriangles(
     out.fill(Infinity, 0, n);
     return 0;
   }
-  return kernel(rays, triangles, out, n, range[0], range[1], options.cullBackfaces === true);
+  return kernel(
+    rays,
+    triangles,
+    out,
+    n,
+    range[0],
+    range[1],
+    options.cullBackfaces === true,
+    undefined,
+    resolveMaxUlps(options.maxUlps),
+  );
 }

@@ -1,9 +1,9 @@
 // robust triangle: the watertight method (Woop, Benthin and Wald 2013) with a
-// certified sign test on its edge functions, a compensated t, and the exact
-// reference when either cannot be certified. Error bounds in pbrt's γ(n)
-// vocabulary, u = 2⁻⁵³; every bound below is an upper bound on the distance to
-// the exact value computed from the given doubles (the derivations are in the
-// comments; tests/stability holds the method to them against `exact`).
+// certified sign test on its edge functions, t certified within maxUlps ulps
+// of exact's correctly rounded t (default 4), and the exact reference when
+// either cannot be certified. Error bounds in pbrt's γ(n) vocabulary (u =
+// 2⁻⁵³, γ(n) = n·u/(1 − n·u)); every bound below is an upper bound on the
+// distance to the exact value computed from the given doubles.
 //
 // Tier 1 (double, every ray): watertight's translation, permutation and shear.
 //   A sheared coordinate P̂x = fl(P̂kx − fl(Ŝx·P̂kz)) is within
@@ -16,52 +16,117 @@
 //   that clears its bound is exact's sign. Two certified opposite signs: a
 //   certain miss. Three certified equal signs: a certain hit of the plane
 //   inside the triangle (and det's sign, for culling, is certain too).
-// Tier 2 (hits): t. e1 = b − a and e2 = c − a are exact double-doubles
-//   (TwoSum); n = e1 × e2 is computed to ~106 bits (Dekker/Veltkamp
-//   TwoProduct) as n̂ + n_l, within 64u²(|p| + |q|) per component of the
-//   exact normal. From t₀ = (n̂·(a − e))/(n̂·d) one Newton step on the plane's
-//   residual f(t) = n·(e + t d − a), with e + t₀d − a formed error-free and
-//   f summed with TwoProduct/TwoSum (Ogita–Rump–Oishi's Dot2): f is linear, so
-//   the step lands on the root up to f's evaluation error over |n·d|. The
-//   normal's own error moves the plane by at most |δn·(p − a)|/|n·d| with p
-//   inside the triangle, so |p − a| ≤ max(|b − a|, |c − a|) per component. t is
-//   kept when the total bound E satisfies E ≤ 3u(|t| − E): then t is within 4
-//   ulps of exact's correctly rounded t. tMin and tMax must clear t by E.
+//   For such a hit, t in double (planeT1): the plane through a with the normal
+//   n̂ = ê1 × ê2 in double, t₀ = n̂·(a − e)/(n̂·d), its leading 26 bits t_h, and
+//   one Newton step on the residual n̂·(e + t_h d − a): with a − e exact
+//   (TwoSum) and d split in halves, t_h·d is two exact products, so the
+//   residual carries only roundings of the small vector e + t_h d − a; the
+//   residual is linear, so the step lands on the computed plane's root up to
+//   that evaluation error over |n̂·d|; the normal's own error moves the plane
+//   by at most |δn·(p* − a)|/|n·d|, |p* − a| bounded from the residual vector
+//   itself. The step's rounding is known exactly (TwoSum). From maxUlps 32 on,
+//   a − e and t₀·d are left uncompensated, their roundings counted. Measured
+//   on the benchmark's scene: tier 1 keeps 24% of the hits at 1 ulp, 74% at 4,
+//   94% at 16, 97% at 64.
+// The kernel runs in blocks: tier 1's signs over a block first (certain
+//   misses end there), then the survivors one by one.
+// Tier 2 (hits whose tier-1 bound is too wide): t. e1 = b − a and e2 = c − a
+//   are exact double-doubles (TwoSum); n = e1 × e2 is computed to ~106 bits
+//   (Dekker/Veltkamp TwoProduct) as n̂ + n_l. From t₀ one Newton step on the
+//   plane's residual with e + t₀d − a formed error-free and the residual
+//   summed with TwoProduct/TwoSum (Ogita–Rump–Oishi's Dot2).
 // Tier 3: exact (exact.ts) for the rest: rays through an edge or a vertex
 //   (a zero edge function is never certified), rays within the bounds of one,
 //   rays nearly parallel to the plane, slivers, t at tMin or tMax, vertices
-//   1e59 or more from e, |d| of 1e59 or more, and |n·d| ≤ 1e-100 (absolute
-//   slack terms in every bound cover underflow).
+//   1e59 or more from e, |d| of 1e59 or more, and |n·d| ≤ 1e-100.
 //
-// Stated bound: the verdict is exact's (closed triangle: the boundary hits),
-// t is within 4 ulps of exact's correctly rounded t; in a trace β, γ, α are
-// exact's, correctly rounded (within 2⁻⁵³, inside the 4·2⁻⁵³ target; the
-// kernels return t only). Consistent across shared edges because exact is.
+// Either tier's t is kept when its bound E satisfies E ≤ m·u·(|t| − E) for m
+// = maxUlps (robust.ts, acceptFactor: then exact's correctly rounded t is
+// within m ulps), and tMin and tMax clear t by E.
+//
+// Stated bound (tests/math/robust-certificates.test.ts, fuzz-triangles): the
+// verdict is exact's (closed triangle: the boundary hits); a hit's t is
+// within tBound of the exact t, tBound ≤ maxUlps ulps of t; in a trace β, γ,
+// α are exact's, correctly rounded (the kernels return t only). Consistent
+// across shared edges because exact is.
 
 import { bit } from './bits';
 import { triangleExactOne } from './exact';
+import { acceptFactor, checkMaxUlps, DEFAULT_MAX_ULPS, roundedBound } from './robust';
 import type { TriangleSteps } from './types';
 
 const u = 2 ** -53;
-/** 1/(1 − u)² and the rounding of the bound's own evaluation, with room. */
-const K1 = u * (1 + 8 * u);
-const K2 = 1 + 16 * u;
-const U2 = u * u;
+/** pbrt's γ(n): a chain of n roundings multiplies a value by at most 1 + γ(n). */
+const gamma = (n: number) => (n * u) / (1 - n * u);
+/** A sheared coordinate's bound u(…)/(1 − u)², with the bound's own roundings: u(1 + γ(8)). */
+const SHEAR_ERR = u * (1 + gamma(8));
+/**
+ * A bound of non-negative terms evaluated in at most 15 roundings comes out at
+ * least (1 − γ(15)) times its exact value; BOUND_UP ≥ 1/(1 − γ(15)), itself
+ * one more rounding, keeps it an upper bound.
+ */
+const BOUND_UP = 1 + gamma(17);
+/**
+ * Absolute slack for underflow: a rounding in the subnormal range errs by at
+ * most 2⁻¹⁰⁷⁵ instead of u relative; 64·2⁻¹⁰⁷⁴ covers the roundings of one
+ * bound (each term's underflow slack is carried through the products it
+ * enters: |n̂|·UNDERFLOW below).
+ */
+const UNDERFLOW = 64 * 2 ** -1074;
+/**
+ * Tier 1's edge functions in the subnormal range: a sheared coordinate errs
+ * by at most 2⁻¹⁰⁷⁴ more (EDGE_UNDERFLOW_P, 2⁻¹⁰²⁰ with room for the three
+ * roundings); an edge function by that times the coordinates' sum and the
+ * two roundings' 2⁻¹⁰⁷⁴ each (EDGE_UNDERFLOW, 2⁻⁹⁹⁰ with room).
+ */
+const EDGE_UNDERFLOW_P = 2 ** -1020,
+  EDGE_UNDERFLOW = 2 ** -990;
+/** Tier 2's and tier 1's magnitude limits: vertices within 1e59 of e and |d| < 1e59 (products of four stay finite). */
+const TRI_HUGE = 1e59;
+/** |n·d| must exceed this, and |t₀| stay below TAME_T, for the relative bounds (the division stays tame). */
+const DEN_MIN = 1e-100,
+  TAME_T = 1e100;
 
-/** Tier 2's result: t, or NaN when it cannot certify (module scratch, no allocation). */
-const T2 = new Float64Array(1);
+/** δ = fl(−f̂·fl(1/den)): two roundings, γ(2)|δ|. */
+const STEP_ROUND = gamma(2);
+/** One rounding up (a product of a bound with an exact quantity; |p − a| ≤ (1 + u)·max(|ê1ᵢ|, |ê2ᵢ|)). */
+const ONE_UP = 1 + gamma(1);
+/** Tier 2: ρ's error through (n̂ + n_l): |n_l| ≤ u|n̂| and the products' roundings: 1 + γ(2). */
+const RHO_THROUGH_N = 1 + gamma(2);
+
+/** Each tier's result: [t, E], t NaN when it cannot bound t (module scratch, no allocation). */
+const T2 = new Float64Array(2);
 
 /** Veltkamp's splitting constant 2^27 + 1: x = hi + lo with 26-bit halves whose products are exact. */
 const SPLIT = 134217729;
 
 /**
- * Tier 2: t where the ray meets the plane of a, b, c, certified within 4 ulps
- * of the exact t and clear of tMin and tMax; sets T2[0] to t, Infinity when t
- * is certainly outside [tMin, tMax], or NaN when uncertain. The error-free
+ * n̂ + n_l = e1 × e2 in tier 2 is within NORMAL_DD·(|p| + |q|) per component
+ * of the exact normal (p, q its two products): the correction c sums seven
+ * terms totalling at most 4u(|p| + |q|) (sl, pl − ql and four lo×hi
+ * products) in seven roundings, 4u·γ(7); the four lo×hi products' own
+ * roundings and the two dropped lo×lo products add 6u².
+ */
+const NORMAL_DD = 4 * u * gamma(7) + 6 * u * u;
+/** n̂·d against (n̂ + n_l)·d: γ(3) for the dot product, u for |n_l| ≤ u|n̂|, u for the magnitudes' own products: γ(5). */
+const DEN_DD = gamma(5);
+/** ρ's lo part in tier 2: three terms of at most u|ρ̂|, u|p|, u|q| summed in two roundings, γ(2)·u of their sum. */
+const RHO_LO = u * gamma(2);
+/**
+ * The residual f's evaluation in tier 2 (Dot2): seven lo terms totalling at
+ * most 4u·Σ|n̂ᵢρ̂ᵢ| + Σ|n̂ᵢρ_lᵢ| summed in six roundings (γ(6)), the two dot
+ * products inside them (γ(3) each), and the dropped n_l·ρ_l (u·Σ|n̂ᵢρ_lᵢ|).
+ */
+const F_NR = u * (4 * gamma(6) + gamma(3)) * (1 + gamma(3)),
+  F_NRL = gamma(6) + gamma(3) + u;
+
+/**
+ * Tier 2: t where the ray meets the plane of a, b, c, with its bound: sets
+ * T2 to [t, E], t NaN when it cannot bound it. The error-free
  * transformations (TwoSum, TwoProduct; robust.ts cites them) are written out here with every factor split once
  * (measured: with helper calls this function ran at half the speed).
  */
-function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin: number, tMax: number): void {
+function planeT(x: Float64Array, i: number, prim: Float64Array, j: number): void {
   T2[0] = NaN;
   // Read from the arrays here: a call passing 15 doubles would box each one (measured: half the cost of this tier).
   const ox = x[i],
@@ -108,11 +173,11 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const qz = az - oz;
   w = qz - az;
   const qzl = az - (qz - w) + (-oz - w);
-  // Magnitudes (checked by the caller): the vertices within 1e59 of e and |d|
-  // under 1e59, so products of up to four stay finite; an underflow errs by at
-  // most 2⁻¹⁰⁷⁴ per operation, which the 1e-300 slacks below cover (every later
-  // product carries them through the bounds explicitly), and |n·d| > 1e-100
-  // keeps the division tame.
+  // Magnitudes (checked by the caller): the vertices within TRI_HUGE of e and
+  // |d| under it, so products of up to four stay finite; an underflow errs by
+  // at most 2⁻¹⁰⁷⁴ per operation, which the UNDERFLOW slacks below cover (every
+  // later product carries them through the bounds explicitly), and |n·d| >
+  // DEN_MIN keeps the division tame.
   // Veltkamp splits of the edge components (hi: 26 bits, lo: the rest).
   z = SPLIT * e1x;
   const e1xh = z - (z - e1x),
@@ -133,7 +198,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const e2zh = z - (z - e2z),
     e2zs = e2z - e2zh;
   // n = e1 × e2 to ~106 bits: n̂ (rounded once) + nl, each component within
-  // 64u²(|p| + |q|) of the exact normal (p, q its two products).
+  // NORMAL_DD·(|p| + |q|) of the exact normal (p, q its two products).
   let p = e1y * e2z,
     q = e1z * e2y;
   let pl = e1ys * e2zs - (p - e1yh * e2zh - e1ys * e2zh - e1yh * e2zs);
@@ -145,7 +210,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const nx = sh + c;
   w = nx - sh;
   const nxl = sh - (nx - w) + (c - w);
-  const dnx = 64 * U2 * (Math.abs(p) + Math.abs(q)) + 1e-300;
+  const dnx = NORMAL_DD * (Math.abs(p) + Math.abs(q)) + UNDERFLOW;
   p = e1z * e2x;
   q = e1x * e2z;
   pl = e1zs * e2xs - (p - e1zh * e2xh - e1zs * e2xh - e1zh * e2xs);
@@ -157,7 +222,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const ny = sh + c;
   w = ny - sh;
   const nyl = sh - (ny - w) + (c - w);
-  const dny = 64 * U2 * (Math.abs(p) + Math.abs(q)) + 1e-300;
+  const dny = NORMAL_DD * (Math.abs(p) + Math.abs(q)) + UNDERFLOW;
   p = e1x * e2y;
   q = e1y * e2x;
   pl = e1xs * e2ys - (p - e1xh * e2yh - e1xs * e2yh - e1xh * e2ys);
@@ -169,16 +234,16 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const nz = sh + c;
   w = nz - sh;
   const nzl = sh - (nz - w) + (c - w);
-  const dnz = 64 * U2 * (Math.abs(p) + Math.abs(q)) + 1e-300;
+  const dnz = NORMAL_DD * (Math.abs(p) + Math.abs(q)) + UNDERFLOW;
   // n·d in double: within 4u·Σ|n̂ᵢdᵢ| of (n̂ + nl)·d (|nl| ≤ u|n̂| per component).
   const den = nx * dx + ny * dy + nz * dz;
-  const errDen = 4.001 * u * (Math.abs(nx * dx) + Math.abs(ny * dy) + Math.abs(nz * dz)) + 1e-300;
+  const errDen = DEN_DD * (Math.abs(nx * dx) + Math.abs(ny * dy) + Math.abs(nz * dz)) + UNDERFLOW;
   const aden = Math.abs(den);
-  if (!(aden > 4 * errDen) || !(aden > 1e-100)) return;
+  if (!(aden > 4 * errDen) || !(aden > DEN_MIN)) return;
   // One reciprocal serves t₀, the step and the bounds below.
   const inv = 1 / den;
   const t0 = (nx * qx + ny * qy + nz * qz) * inv;
-  if (!(Math.abs(t0) < 1e100)) return;
+  if (!(Math.abs(t0) < TAME_T)) return;
   // ρ = e + t₀d − a = t₀d − q, error-free but for one rounding of its lo part: ρ̂ + ρl.
   z = SPLIT * t0;
   const th = z - (z - t0),
@@ -191,7 +256,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const rx = p - qx;
   w = rx - p;
   const rxl = p - (rx - w) + (-qx - w) + pl - qxl;
-  const erx = 2.01 * U2 * (Math.abs(rx) + Math.abs(p) + Math.abs(qx)) + 1e-300;
+  const erx = RHO_LO * (Math.abs(rx) + Math.abs(p) + Math.abs(qx)) + UNDERFLOW;
   z = SPLIT * dy;
   hh = z - (z - dy);
   ll = dy - hh;
@@ -200,7 +265,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const ry = p - qy;
   w = ry - p;
   const ryl = p - (ry - w) + (-qy - w) + pl - qyl;
-  const ery = 2.01 * U2 * (Math.abs(ry) + Math.abs(p) + Math.abs(qy)) + 1e-300;
+  const ery = RHO_LO * (Math.abs(ry) + Math.abs(p) + Math.abs(qy)) + UNDERFLOW;
   z = SPLIT * dz;
   hh = z - (z - dz);
   ll = dz - hh;
@@ -209,7 +274,7 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const rz = p - qz;
   w = rz - p;
   const rzl = p - (rz - w) + (-qz - w) + pl - qzl;
-  const erz = 2.01 * U2 * (Math.abs(rz) + Math.abs(p) + Math.abs(qz)) + 1e-300;
+  const erz = RHO_LO * (Math.abs(rz) + Math.abs(p) + Math.abs(qz)) + UNDERFLOW;
   // f = (n̂ + nl)·(ρ̂ + ρl) (Ogita–Rump–Oishi's Dot2: the products n̂ᵢρ̂ᵢ and their
   // sum error-free, the lo terms in double).
   z = SPLIT * nx;
@@ -246,27 +311,83 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number, tMin:
   const anr = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
   const anrl = Math.abs(nx * rxl) + Math.abs(ny * ryl) + Math.abs(nz * rzl);
   const errF =
-    u * Math.abs(f) +
-    100 * U2 * anr +
-    16 * u * anrl +
-    1.02 * (Math.abs(nx) * erx + Math.abs(ny) * ery + Math.abs(nz) * erz) +
-    1e-300;
-  const delta = -f * inv; // two roundings: 2u|δ| below
+    (u * Math.abs(f) +
+      F_NR * anr +
+      F_NRL * anrl +
+      RHO_THROUGH_N * (Math.abs(nx) * erx + Math.abs(ny) * ery + Math.abs(nz) * erz) +
+      UNDERFLOW) *
+    BOUND_UP;
+  const delta = -f * inv; // two roundings: γ(2)|δ| below
+  // t = fl(t₀ + δ) and its rounding error, exactly (TwoSum).
   const t = t0 + delta;
+  w = t - t0;
+  const tErr = t0 - (t - w) + (delta - w);
   // 1/(|n·d| − errDen) ≤ |1/den|(1 + u)/(1 − ε) ≤ |1/den|(1 + 2ε + 2u), ε = errDen/|den| < ¼.
   const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
-  // |δ̂ − δ| (f's error and den's, over |n·d|), and the plane's own shift from δn.
-  const errDelta = (2 * u * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv) * K2;
+  // |δ̂ − δ| (f's error and den's, over |n·d|), and the plane's own shift from δn:
+  // |δn·(p − a)| with p inside the triangle, |p − a| ≤ max(|e1|, |e2|) per component.
+  const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
   const wx = Math.max(Math.abs(e1x), Math.abs(e2x)),
     wy = Math.max(Math.abs(e1y), Math.abs(e2y)),
     wz = Math.max(Math.abs(e1z), Math.abs(e2z));
-  const errPlane = (dnx * wx + dny * wy + dnz * wz) * (1 + 4 * u) * ainv;
-  const at = Math.abs(t);
-  const E = (u * at + errDelta + errPlane) * K2 + 1e-290;
-  if (!(E <= 3 * u * (at - E))) return;
-  if (t - E >= tMin && t + E <= tMax) T2[0] = t + 0;
-  else if (t + E < tMin || t - E > tMax) T2[0] = Infinity;
+  const errPlane = (dnx * wx + dny * wy + dnz * wz) * ainv;
+  T2[0] = t + 0;
+  T2[1] = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
 }
+
+/**
+ * The normal n̂ = fl(ê1 × ê2) in tier 1 is within NORMAL_1·(|p| + |q|) per
+ * component of the exact (b − a) × (c − a) (p, q the computed products):
+ * γ(2) for the two products and the difference, γ(2) for ê1, ê2 against the
+ * exact edges, and one u for |p| against the exact product: γ(5).
+ */
+const NORMAL_1 = gamma(5);
+/**
+ * |p* − a| from ρ̂ in tier 1: ρ̂ᵢ's roundings, u(2 + u)|ρ̂ᵢ| + 2u|βᵢ| (RES_NR's note), give PA_RHO =
+ * 1 + 4u of |ρ̂ᵢ| and, with |βᵢ| ≤ (1 + u)(2⁻²⁶|t_h||dᵢ| + 2u(|t_h dᵢ| + |ρ̂ᵢ|)), PA_TH = 2⁻²⁴·u of
+ * |t_h||dᵢ| (2u(1 + u)(2⁻²⁶ + 2u) ≤ 2⁻²⁴u). 1/(1 − K) ≤ 1 + 2K for K < ½.
+ */
+const PA_RHO = 1 + 4 * u,
+  PA_TH = 2 ** -24 * u;
+/**
+ * Tier 1 uncompensated (maxUlps ≥ COMPENSATE_BELOW): ρ̂ᵢ = fl(fl(t₀dᵢ) − q̂ᵢ) errs by
+ * u|t₀dᵢ|(1 + u) + u|qᵢ| + u|ρ̂ᵢ| ≤ 2u(1 + 2u)|t₀||dᵢ| + 2u(1 + u)|ρ̂ᵢ| (|q̂ᵢ| ≤ (1 + u)(|t₀dᵢ| + |ρ̂ᵢ|)):
+ * RES_NR covers the second, RES_ND_RAW the first (with the magnitudes' γ(4)), PA_TH_RAW the
+ * first in |p* − a|.
+ */
+const RES_ND_RAW = 2 * u * (1 + 2 * u) * (1 + gamma(4)),
+  PA_TH_RAW = 2 * u * (1 + 4 * u);
+/**
+ * maxUlps from which tier 1 leaves a − e and t₀·d uncompensated: its bound
+ * grows by about 2u·|t|/cos θ, which at 64 ulps still certifies 97% of the
+ * benchmark scene's hits (99% compensated), for some 30 fewer operations per
+ * hit; at 16 it would send a tenth of the hits to tier 2 (measured), which
+ * costs more than it saves.
+ */
+const COMPENSATE_BELOW = 32;
+/** n̂·d in double: γ(3) of Σ|n̂ᵢdᵢ| (three products, two sums), one more for the magnitudes' own products: γ(4). */
+const DEN_1 = gamma(4);
+/**
+ * The residual's evaluation in tier 1: ρᵢ = fl(fl(t_h·d_hᵢ − q_hᵢ) + fl(t_h·d_lᵢ − q_lᵢ))
+ * errs by u(|αᵢ| + |βᵢ| + |ρ̂ᵢ|) ≤ u(2 + u)|ρ̂ᵢ| + 2u|βᵢ|; with f̂ = fl(n̂·ρ̂)'s γ(3),
+ * RES_NR = γ(3) + 2u(1 + u), slackened to γ(6) for the magnitudes' roundings, of
+ * Σ|n̂ᵢρ̂ᵢ|. |βᵢ| ≤ (1 + u)(|t_h||d_lᵢ| + |q_lᵢ|) with |d_lᵢ| ≤ 2⁻²⁶|dᵢ| (the split's
+ * lo half) and |q_lᵢ| ≤ u|q_hᵢ| ≤ u(|t_h dᵢ| + |ρ̂ᵢ|)(1 + γ(2)): RES_ND = 2u(2⁻²⁶ + 2u)
+ * of |t_h|·Σ|n̂ᵢdᵢ| (and 2u² of Σ|n̂ᵢρ̂ᵢ|, inside RES_NR's slack).
+ */
+const RES_NR = gamma(6),
+  RES_ND = 2 * u * (2 ** -26 + 2 * u) * (1 + gamma(4));
+
+/** Rays per block: pass 1's survivors are listed, then decided one by one. */
+const BLOCK = 256;
+const SURVIVORS = new Int32Array(BLOCK);
+const FLAGS = new Int32Array(BLOCK);
+/** The kernel's parameters for triangleOne: [tMin, tMax, acceptance factor] (doubles passed as arguments are boxed). */
+const PARAMS = new Float64Array(4);
+
+// Which tier decided.
+const TIER_DOUBLE = 0,
+  TIER_DD = 1;
 
 /** Ray k against triangle k for k < n, robust: t in [tMin, tMax] or +Infinity (see the top of this file). */
 export function triangleRobust(
@@ -278,42 +399,54 @@ export function triangleRobust(
   tMax: number,
   cull: boolean,
   s?: TriangleSteps,
+  maxUlps: number = DEFAULT_MAX_ULPS,
 ): number {
+  PARAMS[0] = tMin;
+  PARAMS[1] = tMax;
+  PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
+  PARAMS[3] = maxUlps < COMPENSATE_BELOW ? 1 : 0;
+  // A trace (steps) decides every ray in pass 2.
+  const all = s !== undefined ? 1 : 0;
+  const culling = cull ? 1 : 0;
   let hits = 0;
-  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
-    const ox = rays[ri],
-      oy = rays[ri + 1],
-      oz = rays[ri + 2];
-    const dx = rays[ri + 3],
-      dy = rays[ri + 4],
-      dz = rays[ri + 5];
-    const ax = tris[pj],
-      ay = tris[pj + 1],
-      az = tris[pj + 2];
-    const bx = tris[pj + 3],
-      by = tris[pj + 4],
-      bz = tris[pj + 5];
-    const cx = tris[pj + 6],
-      cy = tris[pj + 7],
-      cz = tris[pj + 8];
-    // Tier 1: watertight's edge functions (as in triangle.ts).
-    const Ax0 = ax - ox,
-      Ay0 = ay - oy,
-      Az0 = az - oz;
-    const Bx0 = bx - ox,
-      By0 = by - oy,
-      Bz0 = bz - oz;
-    const Cx0 = cx - ox,
-      Cy0 = cy - oy,
-      Cz0 = cz - oz;
-    const adx = Math.abs(dx),
-      ady = Math.abs(dy),
-      adz = Math.abs(dz);
-    let dkx: number, dky: number, dkz: number;
-    let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
-    let Ckx: number, Cky: number, Ckz: number;
-    // prettier-ignore
-    if (adx >= ady && adx >= adz) {
+  for (let base = 0; base < n; base += BLOCK) {
+    const end = Math.min(n, base + BLOCK);
+    let count = 0;
+    // Pass 1: tier 1's certified edge signs; a ray survives unless it certainly misses.
+    for (let m = base, ri = 6 * base, pj = 9 * base; m < end; m++, ri += 6, pj += 9) {
+      const ox = rays[ri],
+        oy = rays[ri + 1],
+        oz = rays[ri + 2];
+      const dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      const ax = tris[pj],
+        ay = tris[pj + 1],
+        az = tris[pj + 2];
+      const bx = tris[pj + 3],
+        by = tris[pj + 4],
+        bz = tris[pj + 5];
+      const cx = tris[pj + 6],
+        cy = tris[pj + 7],
+        cz = tris[pj + 8];
+      // Tier 1: watertight's edge functions (as in triangle.ts).
+      const Ax0 = ax - ox,
+        Ay0 = ay - oy,
+        Az0 = az - oz;
+      const Bx0 = bx - ox,
+        By0 = by - oy,
+        Bz0 = bz - oz;
+      const Cx0 = cx - ox,
+        Cy0 = cy - oy,
+        Cz0 = cz - oz;
+      const adx = Math.abs(dx),
+        ady = Math.abs(dy),
+        adz = Math.abs(dz);
+      let dkx: number, dky: number, dkz: number;
+      let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
+      let Ckx: number, Cky: number, Ckz: number;
+      // prettier-ignore
+      if (adx >= ady && adx >= adz) {
       dkz = dx; Akz = Ax0; Bkz = Bx0; Ckz = Cx0;
       if (dx >= 0) { dkx = dy; dky = dz; Akx = Ay0; Aky = Az0; Bkx = By0; Bky = Bz0; Ckx = Cy0; Cky = Cz0; }
       else { dkx = dz; dky = dy; Akx = Az0; Aky = Ay0; Bkx = Bz0; Bky = By0; Ckx = Cz0; Cky = Cy0; }
@@ -326,61 +459,203 @@ export function triangleRobust(
       if (dz >= 0) { dkx = dx; dky = dy; Akx = Ax0; Aky = Ay0; Bkx = Bx0; Bky = By0; Ckx = Cx0; Cky = Cy0; }
       else { dkx = dy; dky = dx; Akx = Ay0; Aky = Ax0; Bkx = By0; Bky = Bx0; Ckx = Cy0; Cky = Cx0; }
     }
-    const Sx = dkx / dkz;
-    const Sy = dky / dkz;
-    const Ax = Akx - Sx * Akz,
-      Ay = Aky - Sy * Akz;
-    const Bx = Bkx - Sx * Bkz,
-      By = Bky - Sy * Bkz;
-    const Cx = Ckx - Sx * Ckz,
-      Cy = Cky - Sy * Ckz;
-    const U = Cx * By - Cy * Bx;
-    const V = Ax * Cy - Ay * Cx;
-    const W = Bx * Ay - By * Ax;
-    // One bound for all three edge functions, from the vertices' sums
-    // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0. The 1e-307 and
-    // 1e-300 cover underflow (each rounding then errs by at most 2⁻¹⁰⁷⁵).
-    const nS = Math.abs(Ax) + Math.abs(Ay) + Math.abs(Bx) + Math.abs(By) + Math.abs(Cx) + Math.abs(Cy);
-    // Σ|vertex − e| over the nine translated coordinates, kz counted once more in ES.
-    const zS = Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz);
-    const M0 = Math.abs(Akx) + Math.abs(Aky) + Math.abs(Bkx) + Math.abs(Bky) + Math.abs(Ckx) + Math.abs(Cky) + zS;
-    const ES = K1 * (nS + M0 + 2 * zS) + 1e-307;
-    const err0 = K2 * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + 1e-300;
-    // Certain signs: |Û|(1 − u) > err0, i.e. |U| itself clears the bound (NaN or ∞: never certain).
-    const lim = err0 * (1 + 2 * u);
-    const pos = bit(U > lim) | (bit(V > lim) << 1) | (bit(W > lim) << 2);
-    const neg = bit(U < -lim) | (bit(V < -lim) << 1) | (bit(W < -lim) << 2);
-    let tk = Infinity;
-    let tier2 = NaN;
-    let certain = false;
-    if (pos !== 0 && neg !== 0) {
-      certain = true; // two edges disagree: the ray passes outside
-    } else if (pos === 7 || neg === 7) {
-      if (cull && neg === 7)
-        certain = true; // back face, culled
-      else {
-        // Tier 2 wants the vertices within 1e59 of e and |d| under 1e59 (sums; NaN fails):
-        // products of up to four such stay finite. (The translation itself is exact in tier 2.)
-        if (M0 < 1e59 && adx + ady + adz < 1e59) planeT(rays, ri, tris, pj, tMin, tMax);
-        else T2[0] = NaN;
-        tier2 = T2[0];
-        if (tier2 === tier2) {
-          certain = true;
-          tk = tier2;
-        }
-      }
+      const Sx = dkx / dkz;
+      const Sy = dky / dkz;
+      const Ax = Akx - Sx * Akz,
+        Ay = Aky - Sy * Akz;
+      const Bx = Bkx - Sx * Bkz,
+        By = Bky - Sy * Bkz;
+      const Cx = Ckx - Sx * Ckz,
+        Cy = Cky - Sy * Ckz;
+      const U = Cx * By - Cy * Bx;
+      const V = Ax * Cy - Ay * Cx;
+      const W = Bx * Ay - By * Ax;
+      // One bound for all three edge functions, from the vertices' sums
+      // (n_S ≥ every n_P, E_S ≥ every E_P): |Û − U| ≤ u|Û| + err0, with the
+      // underflow slacks EDGE_UNDERFLOW_P and EDGE_UNDERFLOW.
+      const nS = Math.abs(Ax) + Math.abs(Ay) + Math.abs(Bx) + Math.abs(By) + Math.abs(Cx) + Math.abs(Cy);
+      // Σ|vertex − e| over the nine translated coordinates, kz counted once more in ES.
+      const zS = Math.abs(Akz) + Math.abs(Bkz) + Math.abs(Ckz);
+      const M0 = Math.abs(Akx) + Math.abs(Aky) + Math.abs(Bkx) + Math.abs(Bky) + Math.abs(Ckx) + Math.abs(Cky) + zS;
+      const ES = SHEAR_ERR * (nS + M0 + 2 * zS) + EDGE_UNDERFLOW_P;
+      const err0 = BOUND_UP * (u * nS * nS + 2 * nS * ES + 2 * ES * ES) + EDGE_UNDERFLOW;
+      // Certain signs: |Û|(1 − u) > err0, i.e. |U| itself clears the bound (NaN or ∞: never certain).
+      const lim = err0 * (1 + 2 * u);
+      const pos = bit(U > lim) | (bit(V > lim) << 1) | (bit(W > lim) << 2);
+      const neg = bit(U < -lim) | (bit(V < -lim) << 1) | (bit(W < -lim) << 2);
+      // Tiers 1 and 2 want the vertices within TRI_HUGE of e and |d| under it (sums; NaN
+      // fails): products of up to four such stay finite.
+      const tame = bit(M0 < TRI_HUGE) & bit(adx + ady + adz < TRI_HUGE);
+      out[m] = Infinity;
+      SURVIVORS[count] = m;
+      FLAGS[count] = pos | (neg << 3) | (tame << 6);
+      // Two edges disagreeing: the ray passes outside; a certain back face with culling: culled.
+      count += ((bit(pos === 0) | bit(neg === 0)) & (bit(neg !== 7) | (culling ^ 1))) | all;
     }
-    if (!certain) {
-      tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (s !== undefined) s.decidedBy = 'exact';
-    } else if (s !== undefined) {
-      // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
-      triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
-      if (tier2 === tier2 && tier2 !== Infinity) s.tPlane = tier2;
-      s.decidedBy = tier2 === tier2 ? 'double-double' : 'double';
-    }
-    out[m] = tk;
-    if (tk !== Infinity) hits++;
+    for (let c = 0; c < count; c++) hits += triangleOne(rays, tris, out, SURVIVORS[c], FLAGS[c], cull, s);
   }
   return hits;
+}
+
+/** Ray m against triangle m, robust, given pass 1's signs (flags: pos | neg << 3 | tame << 6); writes out[m], returns 1 for a hit. */
+function triangleOne(
+  rays: Float64Array,
+  tris: Float64Array,
+  out: Float64Array,
+  m: number,
+  flags: number,
+  cull: boolean,
+  s?: TriangleSteps,
+): number {
+  const ri = 6 * m,
+    pj = 9 * m;
+  const tMin = PARAMS[0],
+    tMax = PARAMS[1],
+    accept = PARAMS[2];
+  const compensate = PARAMS[3] === 1;
+  const pos = flags & 7,
+    neg = (flags >> 3) & 7;
+  let tk = Infinity;
+  let E = NaN;
+  let tier = TIER_DOUBLE;
+  let certain = false;
+  if (pos !== 0 && neg !== 0) {
+    certain = true; // two edges disagree: the ray passes outside
+  } else if (pos === 7 || neg === 7) {
+    if (cull && neg === 7)
+      certain = true; // back face, culled
+    else if (flags & 64) {
+      // Tier 1's t (see the top of this file).
+      const ox = rays[ri],
+        oy = rays[ri + 1],
+        oz = rays[ri + 2],
+        dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      const ax = tris[pj],
+        ay = tris[pj + 1],
+        az = tris[pj + 2];
+      // q = a − e exactly, as qh + ql (TwoSum), when maxUlps needs it (COMPENSATE_BELOW).
+      const qx = ax - ox,
+        qy = ay - oy,
+        qz = az - oz;
+      let qxl = 0,
+        qyl = 0,
+        qzl = 0;
+      if (compensate) {
+        let w = qx - ax;
+        qxl = ax - (qx - w) + (-ox - w);
+        w = qy - ay;
+        qyl = ay - (qy - w) + (-oy - w);
+        w = qz - az;
+        qzl = az - (qz - w) + (-oz - w);
+      }
+      // n̂ = ê1 × ê2 in double.
+      const e1x = tris[pj + 3] - ax,
+        e1y = tris[pj + 4] - ay,
+        e1z = tris[pj + 5] - az;
+      const e2x = tris[pj + 6] - ax,
+        e2y = tris[pj + 7] - ay,
+        e2z = tris[pj + 8] - az;
+      const p1 = e1y * e2z,
+        q1 = e1z * e2y,
+        p2 = e1z * e2x,
+        q2 = e1x * e2z,
+        p3 = e1x * e2y,
+        q3 = e1y * e2x;
+      const nx = p1 - q1,
+        ny = p2 - q2,
+        nz = p3 - q3;
+      const mx = nx * dx,
+        my = ny * dy,
+        mz = nz * dz;
+      const den = mx + my + mz;
+      const ND = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
+      const errDen = DEN_1 * ND + UNDERFLOW;
+      const aden = Math.abs(den);
+      const inv = 1 / den;
+      const t0 = (nx * qx + ny * qy + nz * qz) * inv;
+      // n̂·d's sign certain and the magnitudes tame, else t is NaN (tier 2 or exact decide).
+      const ok1 = aden > 4 * errDen && aden > DEN_MIN && Math.abs(t0) < TAME_T;
+      // t_h: t₀'s leading 26 bits, and d's halves: t_h·d_hᵢ and t_h·d_lᵢ are exact (when
+      // compensating; else t_h = t₀ and d whole, the product's rounding counted).
+      let th = t0,
+        dxh = dx,
+        dyh = dy,
+        dzh = dz;
+      if (compensate) {
+        let z = SPLIT * t0;
+        th = z - (z - t0);
+        z = SPLIT * dx;
+        dxh = z - (z - dx);
+        z = SPLIT * dy;
+        dyh = z - (z - dy);
+        z = SPLIT * dz;
+        dzh = z - (z - dz);
+      }
+      const rx = th * dxh - qx + (th * (dx - dxh) - qxl),
+        ry = th * dyh - qy + (th * (dy - dyh) - qyl),
+        rz = th * dzh - qz + (th * (dz - dzh) - qzl);
+      const f1 = nx * rx,
+        f2 = ny * ry,
+        f3 = nz * rz;
+      const f = f1 + f2 + f3;
+      const NR = Math.abs(f1) + Math.abs(f2) + Math.abs(f3);
+      const an = Math.abs(nx) + Math.abs(ny) + Math.abs(nz);
+      const ath = Math.abs(th);
+      const errF = (RES_NR * NR + (compensate ? RES_ND : RES_ND_RAW) * ath * ND) * BOUND_UP + UNDERFLOW * (1 + an);
+      // One Newton step: the residual is linear, δ = −f̂/den up to f's and den's errors.
+      const delta = -f * inv;
+      const t = th + delta;
+      const w = t - th;
+      const tErr = th - (t - w) + (delta - w);
+      const ainv = Math.abs(inv) * (1 + 2 * errDen * Math.abs(inv) * (1 + 2 * u) + 2 * u);
+      const errDelta = STEP_ROUND * Math.abs(delta) + (errF + Math.abs(delta) * errDen) * ainv;
+      // The plane's shift from δn: X = |τ̂ − t*| = |δn·(p* − a)|/|n̂·d| for the computed
+      // plane's root τ̂ and the exact hit p*, with |δnᵢ| ≤ NORMAL_1·Nᵢ. p* − a = ρ + (t* − t_h)d
+      // (ρ = e + t_h d − a, within PA_RHO·|ρ̂ᵢ| + PA_TH·|t_h||dᵢ| of ρ̂), and |t* − t_h| ≤ X + |δ̂| +
+      // errDelta, so X ≤ c·(Σ Nᵢ|ρ̂ᵢ|PA_RHO + (|δ̂| + errDelta + PA_TH|t_h|)·Σ Nᵢ|dᵢ|)/(1 − K) with
+      // c = NORMAL_1/|n̂·d| and K = c·Σ Nᵢ|dᵢ| (< ½ required).
+      const N1 = Math.abs(p1) + Math.abs(q1),
+        N2 = Math.abs(p2) + Math.abs(q2),
+        N3 = Math.abs(p3) + Math.abs(q3);
+      const cN = NORMAL_1 * ONE_UP * ainv;
+      const K = cN * (N1 * Math.abs(dx) + N2 * Math.abs(dy) + N3 * Math.abs(dz));
+      const errPlane =
+        (cN * (N1 * Math.abs(rx) + N2 * Math.abs(ry) + N3 * Math.abs(rz)) * PA_RHO +
+          K * (Math.abs(delta) + errDelta + (compensate ? PA_TH : PA_TH_RAW) * ath)) *
+        (1 + 2 * K);
+      tk = ok1 && K < 0.5 ? t + 0 : NaN;
+      let e = (errDelta + errPlane) * BOUND_UP + Math.abs(tErr) * ONE_UP + UNDERFLOW;
+      if (!(e <= accept * (Math.abs(tk) - e) || tk + e < tMin || tk - e > tMax)) {
+        planeT(rays, ri, tris, pj);
+        tk = T2[0];
+        e = T2[1];
+        tier = TIER_DD;
+      }
+      if (tk + e < tMin || tk - e > tMax) {
+        certain = true; // the plane is met outside [tMin, tMax]
+        tk = Infinity;
+      } else if (tk - e > tMin && tk + e < tMax && e <= accept * (Math.abs(tk) - e)) {
+        certain = true;
+        E = e;
+      } else tk = Infinity;
+    }
+  }
+  if (!certain) {
+    tk = triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
+    if (s !== undefined) {
+      s.decidedBy = 'exact';
+      // a correctly rounded t is within half an ulp of the exact one
+      s.tBound = tk === Infinity ? NaN : roundedBound(tk);
+    }
+  } else if (s !== undefined) {
+    // The page's numbers: exact's β, γ, α, det (correctly rounded); t is this method's.
+    triangleExactOne(rays, ri, tris, pj, tMin, tMax, cull, s);
+    if (tk !== Infinity) s.tPlane = tk;
+    s.decidedBy = tier === TIER_DD ? 'double-double' : 'double';
+    s.tBound = tk === Infinity ? NaN : E;
+  }
+  out[m] = tk;
+  return tk === Infinity ? 0 : 1;
 }
