@@ -28,6 +28,16 @@ export interface TriangleBatchOptions extends TraceOptions {
 
 const range = [0, 0];
 
+/**
+ * Writes the options' [tMin, tMax] to `range`; for a bad range (data, not a
+ * wrong option: the trace says why) every ray misses and it returns false.
+ */
+function inRange(options: TraceOptions, out: Float64Array, n: number): boolean {
+  if (resolveRange(options.tMin, options.tMax, range)) return true;
+  out.fill(Infinity, 0, n);
+  return false;
+}
+
 /** Nearest t per ray–sphere pair into out (+Infinity for a miss); returns the hit count. */
 export function intersectSpheres(
   rays: Float64Array,
@@ -35,19 +45,10 @@ export function intersectSpheres(
   out: Float64Array,
   options: SphereBatchOptions = {},
 ): number {
+  const method = options.method ?? DEFAULT_SPHERE_METHOD;
+  const kernel = kernelOf('sphere', method, options.precision ?? DEFAULT_PRECISION, true);
   const n = Math.min(Math.floor(rays.length / 6), Math.floor(spheres.length / 4), out.length);
-  const kernel = kernelOf(
-    'sphere',
-    options.method ?? DEFAULT_SPHERE_METHOD,
-    options.precision ?? DEFAULT_PRECISION,
-    true,
-  );
-  // A bad range is data, not a wrong option: every ray misses, as the trace says why.
-  if (!resolveRange(options.tMin, options.tMax, range)) {
-    out.fill(Infinity, 0, n);
-    return 0;
-  }
-  return kernel(rays, spheres, out, n, range[0], range[1]);
+  return inRange(options, out, n) ? kernel(rays, spheres, out, n, range[0], range[1]) : 0;
 }
 
 /** t per ray–triangle pair into out (+Infinity for a miss); returns the hit count. */
@@ -57,16 +58,9 @@ export function intersectTriangles(
   out: Float64Array,
   options: TriangleBatchOptions = {},
 ): number {
+  const method = options.method ?? DEFAULT_TRIANGLE_METHOD;
+  const kernel = kernelOf('triangle', method, options.precision ?? DEFAULT_PRECISION, true);
   const n = Math.min(Math.floor(rays.length / 6), Math.floor(triangles.length / 9), out.length);
-  const kernel = kernelOf(
-    'triangle',
-    options.method ?? DEFAULT_TRIANGLE_METHOD,
-    options.precision ?? DEFAULT_PRECISION,
-    true,
-  );
-  if (!resolveRange(options.tMin, options.tMax, range)) {
-    out.fill(Infinity, 0, n);
-    return 0;
-  }
-  return kernel(rays, triangles, out, n, range[0], range[1], options.cullBackfaces === true);
+  const cull = options.cullBackfaces === true;
+  return inRange(options, out, n) ? kernel(rays, triangles, out, n, range[0], range[1], cull) : 0;
 }

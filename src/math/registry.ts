@@ -6,49 +6,28 @@
 // precision or a combination not listed is a programming error: the lookups
 // throw a RangeError naming the choices (docs/architecture.md, "bad options").
 
-import {
-  sphereStable32,
-  sphereTextbook32,
-  triangleCramer32,
-  triangleMollerTrumbore32,
-  triangleWatertight32,
-} from './float32';
 import { sphereExact, triangleExact } from './exact';
 import { sphereRobust } from './robust';
 import { triangleRobust } from './robustTriangle';
 import { sphereStable, sphereTextbook } from './sphere';
+import { sphereStable32, sphereTextbook32 } from './sphere32';
 import { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
+import { triangleCramer32, triangleMollerTrumbore32, triangleWatertight32 } from './triangle32';
 import type { Precision, SphereMethod, SphereSteps, TriangleMethod, TriangleSteps } from './types';
+
+/** What every kernel takes first: the packed arrays, the count and the t range. */
+type Packed = [rays: Float64Array, prims: Float64Array, out: Float64Array, n: number, tMin: number, tMax: number];
 
 /**
  * A sphere kernel: ray k (rays: ox, oy, oz, dx, dy, dz) against sphere k
- * (cx, cy, cz, r) for k < n; the nearest t in [tMin, tMax] or +Infinity into
- * out[k]; returns the hit count. With `s` (n = 1) it also writes its steps.
- * `maxUlps` is robust's error knob; the other methods ignore it.
+ * (prims: cx, cy, cz, r) for k < n; the nearest t in [tMin, tMax] or
+ * +Infinity into out[k]; returns the hit count. With `s` (n = 1) it also
+ * writes its steps. `maxUlps` is robust's error knob; the others ignore it.
  */
-export type SphereKernel = (
-  rays: Float64Array,
-  spheres: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  s?: SphereSteps,
-  maxUlps?: number,
-) => number;
+export type SphereKernel = (...args: [...Packed, s?: SphereSteps, maxUlps?: number]) => number;
 
 /** A triangle kernel: as SphereKernel, with triangles packed ax, ay, az, bx, …, cz and back-face culling. */
-export type TriangleKernel = (
-  rays: Float64Array,
-  tris: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  cull: boolean,
-  s?: TriangleSteps,
-  maxUlps?: number,
-) => number;
+export type TriangleKernel = (...args: [...Packed, cull: boolean, s?: TriangleSteps, maxUlps?: number]) => number;
 
 export type Kind = 'sphere' | 'triangle';
 
@@ -73,44 +52,28 @@ export const DEFAULT_PRECISION: Precision = 'float64';
 export const DEFAULT_SPHERE_METHOD: SphereMethod = 'stable';
 export const DEFAULT_TRIANGLE_METHOD: TriangleMethod = 'watertight';
 
+/** A registry entry: by default in the batch API, with verdicts as the method computes them. */
+function entry<K>(
+  label: string,
+  kernels: Partial<Record<Precision, K>>,
+  { batch = true, exactVerdicts = false } = {},
+): MethodInfo<K> {
+  return { label, kernels, batch, exactVerdicts };
+}
+
 export const SPHERE_REGISTRY: Readonly<Record<SphereMethod, MethodInfo<SphereKernel>>> = {
-  textbook: {
-    label: 'textbook',
-    kernels: { float64: sphereTextbook, float32: sphereTextbook32 },
-    batch: true,
-    exactVerdicts: false,
-  },
-  stable: {
-    label: 'stable',
-    kernels: { float64: sphereStable, float32: sphereStable32 },
-    batch: true,
-    exactVerdicts: false,
-  },
-  robust: { label: 'robust', kernels: { float64: sphereRobust }, batch: true, exactVerdicts: true },
-  exact: { label: 'exact', kernels: { float64: sphereExact }, batch: false, exactVerdicts: true },
+  textbook: entry('textbook', { float64: sphereTextbook, float32: sphereTextbook32 }),
+  stable: entry('stable', { float64: sphereStable, float32: sphereStable32 }),
+  robust: entry('robust', { float64: sphereRobust }, { exactVerdicts: true }),
+  exact: entry('exact', { float64: sphereExact }, { batch: false, exactVerdicts: true }),
 };
 
 export const TRIANGLE_REGISTRY: Readonly<Record<TriangleMethod, MethodInfo<TriangleKernel>>> = {
-  cramer: {
-    label: 'cramer',
-    kernels: { float64: triangleCramer, float32: triangleCramer32 },
-    batch: true,
-    exactVerdicts: false,
-  },
-  'moller-trumbore': {
-    label: 'moller-trumbore',
-    kernels: { float64: triangleMollerTrumbore, float32: triangleMollerTrumbore32 },
-    batch: true,
-    exactVerdicts: false,
-  },
-  watertight: {
-    label: 'watertight',
-    kernels: { float64: triangleWatertight, float32: triangleWatertight32 },
-    batch: true,
-    exactVerdicts: false,
-  },
-  robust: { label: 'robust', kernels: { float64: triangleRobust }, batch: true, exactVerdicts: true },
-  exact: { label: 'exact', kernels: { float64: triangleExact }, batch: false, exactVerdicts: true },
+  cramer: entry('cramer', { float64: triangleCramer, float32: triangleCramer32 }),
+  'moller-trumbore': entry('moller-trumbore', { float64: triangleMollerTrumbore, float32: triangleMollerTrumbore32 }),
+  watertight: entry('watertight', { float64: triangleWatertight, float32: triangleWatertight32 }),
+  robust: entry('robust', { float64: triangleRobust }, { exactVerdicts: true }),
+  exact: entry('exact', { float64: triangleExact }, { batch: false, exactVerdicts: true }),
 };
 
 const REGISTRY = { sphere: SPHERE_REGISTRY, triangle: TRIANGLE_REGISTRY } as const;

@@ -1,11 +1,17 @@
-// Ray–sphere methods. Each runs over packed arrays — rays (ox, oy, oz, dx, dy,
-// dz per ray) and spheres (cx, cy, cz, r) — testing ray k against sphere k for
-// k < n, writes the nearest root in [tMin, tMax] or +Infinity to out[k], and
-// returns the number of hits. traceSphere calls the same function with n = 1
-// and a steps object, so the page shows the very numbers the batch kernel
-// computes; the kernel passes no steps and allocates nothing. The loop lives
-// inside the method so that V8 compiles one tight loop per method, with no
-// call per ray. d need not be unit length.
+// GENERATED from build/kernels/sphere.ts by build/gen-kernels.ts (npm run gen:kernels):
+// do not edit; change the template. tests/math/generated.test.ts fails when
+// this file is stale.
+//
+// Ray–sphere methods: the one source of their arithmetic, for float64 and
+// float32 (build/gen-kernels.ts writes sphere.ts and sphere32.ts from it).
+// Each runs over packed arrays — rays (ox, oy, oz, dx, dy, dz per ray) and
+// spheres (cx, cy, cz, r) — testing ray k against sphere k for k < n, writes
+// the nearest root in [tMin, tMax] or +Infinity to out[k], and returns the
+// number of hits. traceSphere calls the same function with n = 1 and a steps
+// object, so the page shows the very numbers the batch kernel computes; the
+// kernel passes no steps and allocates nothing. The loop lives inside the
+// method so that V8 compiles one tight loop per method, with no call per ray.
+// d need not be unit length.
 //
 // Callers pass tMax ≤ Number.MAX_VALUE (the trace and the kernels clamp +∞ to
 // it), so an infinite root can never count as a hit. Bad input is checked on
@@ -13,6 +19,7 @@
 // uses to say why.
 
 import { bit, select } from './bits';
+import type { SphereKernel } from './registry';
 import type { SphereSteps } from './types';
 
 /**
@@ -35,6 +42,26 @@ export function validBits(
   return bit(z === 0) & bit(r > 0) & bit(A > 0);
 }
 
+/** Writes a method's steps for the trace (B and the discriminant as the method formed them; l NaN when it has none). */
+export function fillSphere(
+  s: SphereSteps,
+  A: number,
+  B: number,
+  C: number,
+  disc: number,
+  l: number,
+  t0: number,
+  t1: number,
+): void {
+  s.A = A;
+  s.B = B;
+  s.C = C;
+  s.discriminant = disc;
+  s.perpDistance = l;
+  s.t0 = t0;
+  s.t1 = t1;
+}
+
 /**
  * Textbook: A = d·d, B = 2d·(e − c), C = (e − c)·(e − c) − R², B² − 4AC and
  * t = (−B ∓ √(B² − 4AC))/(2A), exactly as taught.
@@ -52,15 +79,7 @@ export function validBits(
  * −B + √disc cancels. On tiny far spheres and grazing rays it misclassifies,
  * and tests/stability asserts that it still does: that is the lesson.
  */
-export function sphereTextbook(
-  rays: Float64Array,
-  spheres: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  s?: SphereSteps,
-): number {
+export const sphereTextbook: SphereKernel = function (rays, spheres, out, n, tMin, tMax, s) {
   let hits = 0;
   for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
     const dx = rays[i + 3],
@@ -89,20 +108,12 @@ export function sphereTextbook(
       bit(t >= tMin) &
       bit(t <= tMax) &
       validBits(rays[i], rays[i + 1], rays[i + 2], spheres[j], spheres[j + 1], spheres[j + 2], r, A);
-    if (s !== undefined) {
-      s.A = A;
-      s.B = B;
-      s.C = C;
-      s.discriminant = disc;
-      s.perpDistance = NaN;
-      s.t0 = t0;
-      s.t1 = t1;
-    }
+    if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
     out[k] = select(hit, t, Infinity);
     hits += hit;
   }
   return hits;
-}
+};
 
 /**
  * Stable: the discriminant from the perpendicular distance and the root pair
@@ -130,15 +141,7 @@ export function sphereTextbook(
  * with the origin just outside a huge sphere (C cancels), and on grazing rays
  * (t's conditioning).
  */
-export function sphereStable(
-  rays: Float64Array,
-  spheres: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  s?: SphereSteps,
-): number {
+export const sphereStable: SphereKernel = function (rays, spheres, out, n, tMin, tMax, s) {
   let hits = 0;
   for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
     const dx = rays[i + 3],
@@ -160,6 +163,7 @@ export function sphereStable(
     // the square roots: l2 > (1 + 2⁻²³)·fl(R²) gives fl(√l2) > R despite the
     // three roundings involved (each at most 2⁻⁵³), so the full path would
     // miss too; the verdict is the same, only sooner.
+    // (float64 only: float32's roundings are 2⁻²⁴, and it computes every step.)
     if (l2 > 1.00000011920928955 * (r * r) && s === undefined) {
       out[k] = Infinity;
       continue;
@@ -193,15 +197,8 @@ export function sphereStable(
       if (t0 >= tMin && t0 <= tMax) t = t0;
       else if (t1 >= tMin && t1 <= tMax) t = t1;
     }
-    if (s !== undefined) {
-      s.A = A;
-      s.B = 2 * h;
-      s.C = C;
-      s.discriminant = 4 * discQ; // ×4 is exact
-      s.perpDistance = l;
-      s.t0 = t0;
-      s.t1 = t1;
-    }
+    // B = 2h and the discriminant 4·discQ: ×2 and ×4 are exact.
+    if (s !== undefined) fillSphere(s, A, 2 * h, C, 4 * discQ, l, t0, t1);
     if (
       t !== Infinity &&
       validBits(rays[i], rays[i + 1], rays[i + 2], spheres[j], spheres[j + 1], spheres[j + 2], r, A) === 1
@@ -211,4 +208,4 @@ export function sphereStable(
     out[k] = t;
   }
   return hits;
-}
+};

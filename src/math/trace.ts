@@ -40,22 +40,11 @@ const RAY = new Float64Array(6);
 const PRIM = new Float64Array(9);
 const T = new Float64Array(1);
 
-function fillPrim(e: Vec3, d: Vec3, a: Vec3, b: Vec3, c: Vec3): void {
-  RAY[0] = e.x;
-  RAY[1] = e.y;
-  RAY[2] = e.z;
-  RAY[3] = d.x;
-  RAY[4] = d.y;
-  RAY[5] = d.z;
-  PRIM[0] = a.x;
-  PRIM[1] = a.y;
-  PRIM[2] = a.z;
-  PRIM[3] = b.x;
-  PRIM[4] = b.y;
-  PRIM[5] = b.z;
-  PRIM[6] = c.x;
-  PRIM[7] = c.y;
-  PRIM[8] = c.z;
+/** Packs a vector into a scratch array at offset i. */
+function put(to: Float64Array, i: number, v: Vec3): void {
+  to[i] = v.x;
+  to[i + 1] = v.y;
+  to[i + 2] = v.z;
 }
 
 /** The float64 implementation of each sphere method (registry.ts has every precision). */
@@ -149,44 +138,41 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
 }
 
 /**
+ * Why the packed ray and sphere (RAY, PRIM) cannot be traced with this method
+ * and precision, or undefined. Methods with exact verdicts (robust falls back
+ * to exact) take any finite nonzero d; float32 also checks the rounded input.
+ */
+function sphereWhy(exactVerdicts: boolean, f32: boolean): string | undefined {
+  const x = RAY,
+    p = PRIM;
+  let code = sphereInputCode(x[0], x[1], x[2], x[3], x[4], x[5], p[0], p[1], p[2], p[3], exactVerdicts || f32);
+  if (code === OK && f32) code = sphereInputCode32(x, 0, p, 0);
+  return code === OK ? undefined : REASONS[code];
+}
+
+/**
  * Traces one ray against one sphere with the chosen method (default stable,
  * float64). A miss has hit false and t NaN; bad input has `invalid` set and
- * never hits. d need not be unit length.
+ * never hits. d need not be unit length. An unknown method or precision, or
+ * one the method does not exist in, throws a RangeError (registry.ts).
  */
 export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {}, out?: SphereTrace): SphereTrace {
   const method = options.method ?? DEFAULT_SPHERE_METHOD;
   const precision = options.precision ?? DEFAULT_PRECISION;
-  // An unknown method or precision, or robust/exact in float32: a RangeError.
   const core = kernelOf('sphere', method, precision, false);
-  const scaleFree = infoOf('sphere', method)!.exactVerdicts;
   const trace = resetSphere(out ?? createSphereTrace(), method, precision);
-  const f32 = precision === 'float32';
-  if (!resolveRange(options.tMin, options.tMax, range)) {
-    trace.invalid = REASONS[BAD_RANGE];
-    return trace;
-  }
   const e = ray.origin,
     d = ray.direction,
     c = sphere.center,
     R = sphere.radius;
-  // Methods with exact verdicts (robust falls back to exact) take any finite
-  // nonzero d; float32 checks d·d in its own range below.
-  let code = sphereInputCode(e.x, e.y, e.z, d.x, d.y, d.z, c.x, c.y, c.z, R, scaleFree || f32);
-  RAY[0] = e.x;
-  RAY[1] = e.y;
-  RAY[2] = e.z;
-  RAY[3] = d.x;
-  RAY[4] = d.y;
-  RAY[5] = d.z;
-  PRIM[0] = c.x;
-  PRIM[1] = c.y;
-  PRIM[2] = c.z;
+  put(RAY, 0, e);
+  put(RAY, 3, d);
+  put(PRIM, 0, c);
   PRIM[3] = R;
-  if (code === OK && f32) code = sphereInputCode32(RAY, 0, PRIM, 0);
-  if (code !== OK) {
-    trace.invalid = REASONS[code];
-    return trace;
-  }
+  trace.invalid = resolveRange(options.tMin, options.tMax, range)
+    ? sphereWhy(infoOf('sphere', method)!.exactVerdicts, precision === 'float32')
+    : REASONS[BAD_RANGE];
+  if (trace.invalid !== undefined) return trace;
   core(RAY, PRIM, T, 1, range[0], range[1], trace);
   const t = T[0];
   trace.originInside = trace.C < 0;
@@ -219,9 +205,27 @@ function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Pr
 }
 
 /**
+ * Why the packed ray and triangle (RAY, PRIM) cannot be traced, or
+ * undefined. Methods with exact verdicts reject only exactly degenerate
+ * triangles; float32 checks the rounded input (degenerate when its float32
+ * cross product is 0).
+ */
+function triangleWhy(exactVerdicts: boolean, f32: boolean): string | undefined {
+  const x = RAY,
+    p = PRIM;
+  // prettier-ignore
+  let code = triangleInputCode(x[0], x[1], x[2], x[3], x[4], x[5], p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], !exactVerdicts && !f32);
+  if (code === OK && exactVerdicts && triangleDegenerateExact(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]))
+    code = DEGENERATE;
+  if (code === OK && f32) code = triangleInputCode32(x, 0, p, 0);
+  return code === OK ? undefined : REASONS[code];
+}
+
+/**
  * Traces one ray against one closed triangle (default watertight, float64).
  * Edge and vertex hits count. On a miss β, γ, α and tPlane keep the values the
- * method computed; bad input has `invalid` set and never hits.
+ * method computed; bad input has `invalid` set and never hits. A bad method
+ * or precision throws, as for traceSphere.
  */
 export function traceTriangle(
   ray: Ray,
@@ -232,50 +236,21 @@ export function traceTriangle(
   const method = options.method ?? DEFAULT_TRIANGLE_METHOD;
   const precision = options.precision ?? DEFAULT_PRECISION;
   const core = kernelOf('triangle', method, precision, false);
-  const exact = infoOf('triangle', method)!.exactVerdicts;
   const trace = resetTriangle(out ?? createTriangleTrace(), method, precision);
-  const f32 = precision === 'float32';
-  if (!resolveRange(options.tMin, options.tMax, range)) {
-    trace.invalid = REASONS[BAD_RANGE];
-    return trace;
-  }
   const e = ray.origin,
     d = ray.direction,
     a = triangle.a,
     b = triangle.b,
     c = triangle.c;
-  // Methods with exact verdicts reject only exactly degenerate triangles.
-  let code = triangleInputCode(
-    e.x,
-    e.y,
-    e.z,
-    d.x,
-    d.y,
-    d.z,
-    a.x,
-    a.y,
-    a.z,
-    b.x,
-    b.y,
-    b.z,
-    c.x,
-    c.y,
-    c.z,
-    !exact && !f32,
-  );
-  if (code === OK && exact && triangleDegenerateExact(a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z)) code = DEGENERATE;
-  if (code !== OK) {
-    trace.invalid = REASONS[code];
-    return trace;
-  }
-  if (f32) {
-    fillPrim(e, d, a, b, c);
-    code = triangleInputCode32(RAY, 0, PRIM, 0);
-    if (code !== OK) {
-      trace.invalid = REASONS[code];
-      return trace;
-    }
-  }
+  put(RAY, 0, e);
+  put(RAY, 3, d);
+  put(PRIM, 0, a);
+  put(PRIM, 3, b);
+  put(PRIM, 6, c);
+  trace.invalid = resolveRange(options.tMin, options.tMax, range)
+    ? triangleWhy(infoOf('triangle', method)!.exactVerdicts, precision === 'float32')
+    : REASONS[BAD_RANGE];
+  if (trace.invalid !== undefined) return trace;
   // Geometric unit normal of the front face, (b − a) × (c − a) normalised.
   const e1x = b.x - a.x,
     e1y = b.y - a.y,
@@ -292,9 +267,7 @@ export function traceTriangle(
   trace.normal.x = nx / nl;
   trace.normal.y = ny / nl;
   trace.normal.z = nz / nl;
-  const cull = options.cullBackfaces === true;
-  fillPrim(e, d, a, b, c);
-  core(RAY, PRIM, T, 1, range[0], range[1], cull, trace);
+  core(RAY, PRIM, T, 1, range[0], range[1], options.cullBackfaces === true, trace);
   const t = T[0];
   if (t === Infinity) return trace;
   trace.hit = true;

@@ -1,5 +1,11 @@
-// Ray–triangle methods. Each runs over packed arrays — rays (ox, oy, oz, dx,
-// dy, dz per ray) and triangles (ax, ay, az, bx, …, cz) — testing ray k
+// GENERATED from build/kernels/triangle.ts by build/gen-kernels.ts (npm run gen:kernels):
+// do not edit; change the template. tests/math/generated.test.ts fails when
+// this file is stale.
+//
+// Ray–triangle methods: the one source of their arithmetic, for float64 and
+// float32 (build/gen-kernels.ts writes triangle.ts and triangle32.ts from
+// it). Each runs over packed arrays — rays (ox, oy, oz, dx, dy, dz per ray)
+// and triangles (ax, ay, az, bx, …, cz) — testing ray k
 // against triangle k for k < n, writes t where the ray meets the closed
 // triangle inside [tMin, tMax], or +Infinity, to out[k], and returns the
 // number of hits. traceTriangle calls the same function with n = 1 and a steps
@@ -9,8 +15,9 @@
 // pass tMax ≤ Number.MAX_VALUE; bad input is checked on hits only, with the
 // trace's own test.
 
-import type { TriangleSteps } from './types';
 import { bit } from './bits';
+import type { TriangleKernel } from './registry';
+import type { TriangleSteps } from './types';
 import { OK, triangleInputCode } from './validate';
 
 /** A hit survives only valid input (the trace's `invalid` is a miss). */
@@ -64,6 +71,38 @@ export function clearCramer(s: TriangleSteps): void {
   s.a = s.b = s.c = s.d = s.e = s.f = s.g = s.h = s.i = s.j = s.k = s.l = s.M = NaN;
 }
 
+/** Writes Shirley's entries a..l and M (cramer). */
+export function fillCramer(
+  s: TriangleSteps,
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  e: number,
+  f: number,
+  g: number,
+  h: number,
+  i: number,
+  j: number,
+  k: number,
+  l: number,
+  M: number,
+): void {
+  s.a = a;
+  s.b = b;
+  s.c = c;
+  s.d = d;
+  s.e = e;
+  s.f = f;
+  s.g = g;
+  s.h = h;
+  s.i = i;
+  s.j = j;
+  s.k = k;
+  s.l = l;
+  s.M = M;
+}
+
 /**
  * Cramer's rule as in Shirley & Marschner, Fundamentals of Computer Graphics
  * (§4.4.2): e + t·d = a + β(b − a) + γ(c − a) written as a 3×3 system with
@@ -80,45 +119,25 @@ export function clearCramer(s: TriangleSteps): void {
  * exact whenever min(α, β, γ) is further than 256·2⁻⁵³ from 0. Near-parallel
  * rays and slivers are the precision issue's hard cases.
  */
-export function triangleCramer(
-  rays: Float64Array,
-  tris: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  cull: boolean,
-  s?: TriangleSteps,
-): number {
+export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
-    const ox = rays[ri],
-      oy = rays[ri + 1],
-      oz = rays[ri + 2];
-    const dx = rays[ri + 3],
-      dy = rays[ri + 4],
-      dz = rays[ri + 5];
-    const ax = tris[pj],
-      ay = tris[pj + 1],
-      az = tris[pj + 2];
-    const bx = tris[pj + 3],
-      by = tris[pj + 4],
-      bz = tris[pj + 5];
-    const cx = tris[pj + 6],
-      cy = tris[pj + 7],
-      cz = tris[pj + 8];
-    const a = ax - bx,
-      b = ay - by,
-      c = az - bz;
-    const d = ax - cx,
-      e = ay - cy,
-      f = az - cz;
-    const g = dx,
-      h = dy,
-      i = dz;
-    const j = ax - ox,
-      k = ay - oy,
-      l = az - oz;
+    // Shirley's entries: a..c = a − b, d..f = a − c, g..i = d, j..l = a − e.
+    const xa = tris[pj],
+      ya = tris[pj + 1],
+      za = tris[pj + 2];
+    const a = xa - tris[pj + 3],
+      b = ya - tris[pj + 4],
+      c = za - tris[pj + 5];
+    const d = xa - tris[pj + 6],
+      e = ya - tris[pj + 7],
+      f = za - tris[pj + 8];
+    const g = rays[ri + 3],
+      h = rays[ri + 4],
+      i = rays[ri + 5];
+    const j = xa - rays[ri],
+      k = ya - rays[ri + 1],
+      l = za - rays[ri + 2];
     const eihf = e * i - h * f;
     const gfdi = g * f - d * i;
     const dheg = d * h - e * g;
@@ -136,19 +155,7 @@ export function triangleCramer(
     const culled = cull && M > 0;
     if (s !== undefined) {
       fillCommon(s, beta, gamma, 1 - beta - gamma, t, M, M < 0, culled);
-      s.a = a;
-      s.b = b;
-      s.c = c;
-      s.d = d;
-      s.e = e;
-      s.f = f;
-      s.g = g;
-      s.h = h;
-      s.i = i;
-      s.j = j;
-      s.k = k;
-      s.l = l;
-      s.M = M;
+      fillCramer(s, a, b, c, d, e, f, g, h, i, j, k, l, M);
     }
     // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
     const inside =
@@ -161,7 +168,7 @@ export function triangleCramer(
     out[m] = tk;
   }
   return hits;
-}
+};
 
 /**
  * Möller–Trumbore ("Fast, Minimum Storage Ray/Triangle Intersection", JGT
@@ -171,16 +178,7 @@ export function triangleCramer(
  *
  * Bound: as for cramer (β, γ 48.5·2⁻⁵³ and tPlane 10 ulps measured).
  */
-export function triangleMollerTrumbore(
-  rays: Float64Array,
-  tris: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  cull: boolean,
-  s?: TriangleSteps,
-): number {
+export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
     const ox = rays[ri],
@@ -237,7 +235,7 @@ export function triangleMollerTrumbore(
     out[m] = tk;
   }
   return hits;
-}
+};
 
 /**
  * Watertight (Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection",
@@ -257,77 +255,42 @@ export function triangleMollerTrumbore(
  * Möller–Trumbore do crack. Rays nearly parallel to the plane (1e-9 rad):
  * exact verdicts, t within 8 ulps. Slivers: measured, not bounded.
  */
-export function triangleWatertight(
-  rays: Float64Array,
-  tris: Float64Array,
-  out: Float64Array,
-  n: number,
-  tMin: number,
-  tMax: number,
-  cull: boolean,
-  s?: TriangleSteps,
-): number {
+export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
-    const ox = rays[ri],
-      oy = rays[ri + 1],
-      oz = rays[ri + 2];
     const dx = rays[ri + 3],
       dy = rays[ri + 4],
       dz = rays[ri + 5];
-    const ax = tris[pj],
-      ay = tris[pj + 1],
-      az = tris[pj + 2];
-    const bx = tris[pj + 3],
-      by = tris[pj + 4],
-      bz = tris[pj + 5];
-    const cx = tris[pj + 6],
-      cy = tris[pj + 7],
-      cz = tris[pj + 8];
-    // Vertices relative to the origin.
-    const Ax0 = ax - ox,
-      Ay0 = ay - oy,
-      Az0 = az - oz;
-    const Bx0 = bx - ox,
-      By0 = by - oy,
-      Bz0 = bz - oz;
-    const Cx0 = cx - ox,
-      Cy0 = cy - oy,
-      Cz0 = cz - oz;
-    // kz: the dimension where |d| is largest, (kx, ky, kz) a cyclic permutation
-    // of (x, y, z); kx and ky swap when d_kz < 0, which mirrors the projection
-    // and keeps front faces at det > 0. One branch tree reads every component
-    // already permuted.
+    // kz: the dimension where |d| is largest, (kx, ky, kz) a cyclic
+    // permutation of (x, y, z); kx and ky swap when d_kz < 0 (or NaN), which
+    // mirrors the projection and keeps front faces at det > 0. The
+    // permutation is read as indices into the packed arrays (the paper and
+    // pbrt-v4 do the same).
     const adx = Math.abs(dx),
       ady = Math.abs(dy),
       adz = Math.abs(dz);
-    let dkx: number, dky: number, dkz: number;
-    let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
-    let Ckx: number, Cky: number, Ckz: number;
-    // prettier-ignore
-    if (adx >= ady && adx >= adz) {
-      dkz = dx; Akz = Ax0; Bkz = Bx0; Ckz = Cx0;
-      if (dx >= 0) { dkx = dy; dky = dz; Akx = Ay0; Aky = Az0; Bkx = By0; Bky = Bz0; Ckx = Cy0; Cky = Cz0; }
-      else { dkx = dz; dky = dy; Akx = Az0; Aky = Ay0; Bkx = Bz0; Bky = By0; Ckx = Cz0; Cky = Cy0; }
-    } else if (ady >= adz) {
-      dkz = dy; Akz = Ay0; Bkz = By0; Ckz = Cy0;
-      if (dy >= 0) { dkx = dz; dky = dx; Akx = Az0; Aky = Ax0; Bkx = Bz0; Bky = Bx0; Ckx = Cz0; Cky = Cx0; }
-      else { dkx = dx; dky = dz; Akx = Ax0; Aky = Az0; Bkx = Bx0; Bky = Bz0; Ckx = Cx0; Cky = Cz0; }
-    } else {
-      dkz = dz; Akz = Az0; Bkz = Bz0; Ckz = Cz0;
-      if (dz >= 0) { dkx = dx; dky = dy; Akx = Ax0; Aky = Ay0; Bkx = Bx0; Bky = By0; Ckx = Cx0; Cky = Cy0; }
-      else { dkx = dy; dky = dx; Akx = Ay0; Aky = Ax0; Bkx = By0; Bky = Bx0; Ckx = Cy0; Cky = Cx0; }
-    }
+    const kz = adx >= ady && adx >= adz ? 0 : ady >= adz ? 1 : 2;
+    const dkz = rays[ri + 3 + kz];
+    const flip = dkz >= 0 ? 0 : 1;
+    const kx = ((kz + 1 + flip) % 3) | 0,
+      ky = ((kz + 2 - flip) % 3) | 0;
     // Shear so the ray becomes the +kz axis.
-    const Sx = dkx / dkz;
-    const Sy = dky / dkz;
+    const Sx = rays[ri + 3 + kx] / dkz;
+    const Sy = rays[ri + 3 + ky] / dkz;
     const Sz = 1 / dkz;
-    const Ax = Akx - Sx * Akz,
-      Ay = Aky - Sy * Akz;
-    const Bx = Bkx - Sx * Bkz,
-      By = Bky - Sy * Bkz;
-    const Cx = Ckx - Sx * Ckz,
-      Cy = Cky - Sy * Ckz;
+    // The vertices relative to the origin, permuted, then sheared.
+    const ox = rays[ri + kx],
+      oy = rays[ri + ky],
+      oz = rays[ri + kz];
+    const Akz = tris[pj + kz] - oz,
+      Bkz = tris[pj + 3 + kz] - oz,
+      Ckz = tris[pj + 6 + kz] - oz;
+    const Ax = tris[pj + kx] - ox - Sx * Akz,
+      Ay = tris[pj + ky] - oy - Sy * Akz;
+    const Bx = tris[pj + 3 + kx] - ox - Sx * Bkz,
+      By = tris[pj + 3 + ky] - oy - Sy * Bkz;
+    const Cx = tris[pj + 6 + kx] - ox - Sx * Ckz,
+      Cy = tris[pj + 6 + ky] - oy - Sy * Ckz;
     // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
     const U = Cx * By - Cy * Bx;
     const V = Ax * Cy - Ay * Cx;
@@ -361,4 +324,4 @@ export function triangleWatertight(
     out[m] = tk;
   }
   return hits;
-}
+};

@@ -42,11 +42,11 @@ export const FROZEN_TRIANGLE: [Exclude<TriangleMethod, 'exact'>, Precision][] = 
   ['watertight', 'float32'],
 ];
 
-export const hash = (a: Float64Array): string =>
-  createHash('sha256')
-    .update(Buffer.from(a.buffer, a.byteOffset, a.byteLength))
-    .digest('hex')
-    .slice(0, 24);
+/** SHA-256 of the values (every NaN as the one canonical NaN: its payload means nothing), 96 bits in hex. */
+export function hash(a: Float64Array): string {
+  const c = Float64Array.from(a, (x) => (Number.isNaN(x) ? NaN : x));
+  return createHash('sha256').update(Buffer.from(c.buffer)).digest('hex').slice(0, 24);
+}
 
 export function pack(fams: FrozenFamily[]): string {
   const parts = fams.map((f) => ({

@@ -1,0 +1,336 @@
+// Ray–triangle methods: the one source of their arithmetic, for float64 and
+// float32 (build/gen-kernels.ts writes triangle.ts and triangle32.ts from
+// it). Each runs over packed arrays — rays (ox, oy, oz, dx, dy, dz per ray)
+// and triangles (ax, ay, az, bx, …, cz) — testing ray k
+// against triangle k for k < n, writes t where the ray meets the closed
+// triangle inside [tMin, tMax], or +Infinity, to out[k], and returns the
+// number of hits. traceTriangle calls the same function with n = 1 and a steps
+// object; the kernels pass none. d need not be unit length; a ray through an
+// edge or vertex hits. Every method computes all its quantities before it
+// decides, so on a miss the page can show which condition failed. Callers
+// pass tMax ≤ Number.MAX_VALUE; bad input is checked on hits only, with the
+// trace's own test.
+
+import { bit } from '../../src/math/bits';
+import { triangleInputCode32 } from '../../src/math/float32';
+import type { TriangleKernel } from '../../src/math/registry';
+import type { TriangleSteps } from '../../src/math/types';
+import { OK, triangleInputCode } from '../../src/math/validate';
+import { F32, f64 } from './markers';
+
+/** A hit survives only valid input (the trace's `invalid` is a miss). */
+function valid(x: Float64Array, i: number, p: Float64Array, j: number): boolean {
+  return (
+    triangleInputCode(
+      x[i],
+      x[i + 1],
+      x[i + 2],
+      x[i + 3],
+      x[i + 4],
+      x[i + 5],
+      p[j],
+      p[j + 1],
+      p[j + 2],
+      p[j + 3],
+      p[j + 4],
+      p[j + 5],
+      p[j + 6],
+      p[j + 7],
+      p[j + 8],
+      true,
+    ) === OK
+  );
+}
+
+/** Writes the quantities every method shares and clears Shirley's entries. */
+export function fillCommon(
+  s: TriangleSteps,
+  beta: number,
+  gamma: number,
+  alpha: number,
+  tPlane: number,
+  det: number,
+  frontFace: boolean,
+  culled: boolean,
+): void {
+  // x + 0 turns −0 into +0 (IEEE 754) and leaves every other value alone, so
+  // an edge hit reads β = 0, not −0.
+  s.beta = beta + 0;
+  s.gamma = gamma + 0;
+  s.alpha = alpha + 0;
+  s.tPlane = tPlane + 0;
+  s.det = det;
+  s.frontFace = frontFace;
+  s.culled = culled;
+}
+
+/** Sets Shirley's entries a..l and M to NaN (methods other than cramer). */
+export function clearCramer(s: TriangleSteps): void {
+  s.a = s.b = s.c = s.d = s.e = s.f = s.g = s.h = s.i = s.j = s.k = s.l = s.M = NaN;
+}
+
+/** Writes Shirley's entries a..l and M (cramer). */
+export function fillCramer(
+  s: TriangleSteps,
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  e: number,
+  f: number,
+  g: number,
+  h: number,
+  i: number,
+  j: number,
+  k: number,
+  l: number,
+  M: number,
+): void {
+  s.a = a;
+  s.b = b;
+  s.c = c;
+  s.d = d;
+  s.e = e;
+  s.f = f;
+  s.g = g;
+  s.h = h;
+  s.i = i;
+  s.j = j;
+  s.k = k;
+  s.l = l;
+  s.M = M;
+}
+
+/**
+ * Cramer's rule as in Shirley & Marschner, Fundamentals of Computer Graphics
+ * (§4.4.2): e + t·d = a + β(b − a) + γ(c − a) written as a 3×3 system with
+ * entries a..l, M its determinant. Returns t inside [tMin, tMax] or +Infinity.
+ *
+ * M = d·((b − a) × (c − a)), so M > 0 is a back face. M = 0 is a miss: a
+ * literal transcription divides by zero and, since every comparison with NaN
+ * is false, would report a hit.
+ *
+ * Bound (tests/math/properties.test.ts, the "ordinary scene": coordinates
+ * within ±20, rays meeting the plane at 10° or more, no triangle angle under
+ * 10°): β and γ within 256·2⁻⁵³ absolute of exact (48 measured over 20,000
+ * cases), tPlane within 64 ulps (11 measured), and so the verdict matches
+ * exact whenever min(α, β, γ) is further than 256·2⁻⁵³ from 0. Near-parallel
+ * rays and slivers are the precision issue's hard cases.
+ */
+export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
+  let hits = 0;
+  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+    // Shirley's entries: a..c = a − b, d..f = a − c, g..i = d, j..l = a − e.
+    const xa = tris[pj],
+      ya = tris[pj + 1],
+      za = tris[pj + 2];
+    const a = xa - tris[pj + 3],
+      b = ya - tris[pj + 4],
+      c = za - tris[pj + 5];
+    const d = xa - tris[pj + 6],
+      e = ya - tris[pj + 7],
+      f = za - tris[pj + 8];
+    const g = rays[ri + 3],
+      h = rays[ri + 4],
+      i = rays[ri + 5];
+    const j = xa - rays[ri],
+      k = ya - rays[ri + 1],
+      l = za - rays[ri + 2];
+    const eihf = e * i - h * f;
+    const gfdi = g * f - d * i;
+    const dheg = d * h - e * g;
+    const M = a * eihf + b * gfdi + c * dheg;
+    const akjb = a * k - j * b;
+    const jcal = j * c - a * l;
+    const blkc = b * l - k * c;
+    // M = 0: the ray is parallel to the plane, or the triangle is degenerate.
+    // One division shared by β, γ and t (each then has two roundings, not
+    // one; the bound below counts them). M = 0 gives NaN for all three.
+    const invM = M === 0 ? NaN : 1 / M;
+    const beta = (j * eihf + k * gfdi + l * dheg) * invM;
+    const gamma = (i * akjb + h * jcal + g * blkc) * invM;
+    const t = -(f * akjb + e * jcal + d * blkc) * invM;
+    const culled = cull && M > 0;
+    if (s !== undefined) {
+      fillCommon(s, beta, gamma, 1 - beta - gamma, t, M, M < 0, culled);
+      fillCramer(s, a, b, c, d, e, f, g, h, i, j, k, l, M);
+    }
+    // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
+    const inside =
+      bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(beta + gamma <= 1) & bit(t >= tMin) & bit(t <= tMax);
+    let tk = Infinity;
+    if (inside === 1 && (F32 ? triangleInputCode32(rays, ri, tris, pj) === OK : valid(rays, ri, tris, pj))) {
+      tk = t + 0; // +0, never −0
+      hits++;
+    }
+    out[m] = tk;
+  }
+  return hits;
+};
+
+/**
+ * Möller–Trumbore ("Fast, Minimum Storage Ray/Triangle Intersection", JGT
+ * 1997): Cramer's rule with the determinant as a triple product,
+ * det = e1·(d × e2) = −d·n, without the paper's epsilon (det = 0 exactly is the
+ * miss). Returns t inside [tMin, tMax] or +Infinity.
+ *
+ * Bound: as for cramer (β, γ 48.5·2⁻⁵³ and tPlane 10 ulps measured).
+ */
+export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
+  let hits = 0;
+  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+    const ox = rays[ri],
+      oy = rays[ri + 1],
+      oz = rays[ri + 2];
+    const dx = rays[ri + 3],
+      dy = rays[ri + 4],
+      dz = rays[ri + 5];
+    const ax = tris[pj],
+      ay = tris[pj + 1],
+      az = tris[pj + 2];
+    const bx = tris[pj + 3],
+      by = tris[pj + 4],
+      bz = tris[pj + 5];
+    const cx = tris[pj + 6],
+      cy = tris[pj + 7],
+      cz = tris[pj + 8];
+    const e1x = bx - ax,
+      e1y = by - ay,
+      e1z = bz - az;
+    const e2x = cx - ax,
+      e2y = cy - ay,
+      e2z = cz - az;
+    // P = d × e2
+    const px = dy * e2z - dz * e2y;
+    const py = dz * e2x - dx * e2z;
+    const pz = dx * e2y - dy * e2x;
+    const det = e1x * px + e1y * py + e1z * pz;
+    const sx = ox - ax,
+      sy = oy - ay,
+      sz = oz - az;
+    // Q = s × e1
+    const qx = sy * e1z - sz * e1y;
+    const qy = sz * e1x - sx * e1z;
+    const qz = sx * e1y - sy * e1x;
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
+    const inv = det === 0 ? NaN : 1 / det;
+    const beta = (sx * px + sy * py + sz * pz) * inv;
+    const gamma = (dx * qx + dy * qy + dz * qz) * inv;
+    const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+    const culled = cull && det < 0;
+    if (s !== undefined) {
+      fillCommon(s, beta, gamma, 1 - beta - gamma, t, det, det > 0, culled);
+      clearCramer(s);
+    }
+    // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
+    const inside =
+      bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(beta + gamma <= 1) & bit(t >= tMin) & bit(t <= tMax);
+    let tk = Infinity;
+    if (inside === 1 && (F32 ? triangleInputCode32(rays, ri, tris, pj) === OK : valid(rays, ri, tris, pj))) {
+      tk = t + 0; // +0, never −0
+      hits++;
+    }
+    out[m] = tk;
+  }
+  return hits;
+};
+
+/**
+ * Watertight (Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection",
+ * JCGT 2(1), 2013): translate to the ray's origin, permute so the ray's largest
+ * component is z, shear so the ray becomes the +z axis, and test the signs of
+ * the 2D edge functions U, V, W. Returns t inside [tMin, tMax] or +Infinity.
+ *
+ * Two triangles sharing an edge evaluate that edge's function from the same
+ * two sheared vertices, bit for bit, with opposite signs, so a ray can never
+ * slip between them (no cracks); a zero edge function counts as inside (closed
+ * triangle). The kx/ky swap when d_kz < 0 keeps the winding, so det = U + V + W
+ * > 0 is a front face in every octant. α = U/det, β = V/det, γ = W/det.
+ *
+ * Bound: as for cramer (β, γ 24·2⁻⁵³ and tPlane 5 ulps measured); and the
+ * verdict is consistent across shared edges in any case: no cracks in closed
+ * meshes at shared edges and vertices (tests/stability), where cramer and
+ * Möller–Trumbore do crack. Rays nearly parallel to the plane (1e-9 rad):
+ * exact verdicts, t within 8 ulps. Slivers: measured, not bounded.
+ */
+export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
+  let hits = 0;
+  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+    const dx = rays[ri + 3],
+      dy = rays[ri + 4],
+      dz = rays[ri + 5];
+    // kz: the dimension where |d| is largest, (kx, ky, kz) a cyclic
+    // permutation of (x, y, z); kx and ky swap when d_kz < 0 (or NaN), which
+    // mirrors the projection and keeps front faces at det > 0. The
+    // permutation is read as indices into the packed arrays (the paper and
+    // pbrt-v4 do the same).
+    const adx = Math.abs(dx),
+      ady = Math.abs(dy),
+      adz = Math.abs(dz);
+    const kz = adx >= ady && adx >= adz ? 0 : ady >= adz ? 1 : 2;
+    const dkz = rays[ri + 3 + kz];
+    const flip = dkz >= 0 ? 0 : 1;
+    const kx = ((kz + 1 + flip) % 3) | 0,
+      ky = ((kz + 2 - flip) % 3) | 0;
+    // Shear so the ray becomes the +kz axis.
+    const Sx = rays[ri + 3 + kx] / dkz;
+    const Sy = rays[ri + 3 + ky] / dkz;
+    const Sz = 1 / dkz;
+    // The vertices relative to the origin, permuted, then sheared.
+    const ox = rays[ri + kx],
+      oy = rays[ri + ky],
+      oz = rays[ri + kz];
+    const Akz = tris[pj + kz] - oz,
+      Bkz = tris[pj + 3 + kz] - oz,
+      Ckz = tris[pj + 6 + kz] - oz;
+    const Ax = tris[pj + kx] - ox - Sx * Akz,
+      Ay = tris[pj + ky] - oy - Sy * Akz;
+    const Bx = tris[pj + 3 + kx] - ox - Sx * Bkz,
+      By = tris[pj + 3 + ky] - oy - Sy * Bkz;
+    const Cx = tris[pj + 6 + kx] - ox - Sx * Ckz,
+      Cy = tris[pj + 6 + ky] - oy - Sy * Ckz;
+    // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
+    let U = Cx * By - Cy * Bx;
+    let V = Ax * Cy - Ay * Cx;
+    let W = Bx * Ay - By * Ax;
+    if (F32 && (U === 0 || V === 0 || W === 0)) {
+      // float32, as the paper's single-precision version does (its fallback
+      // to double precision): an edge function that rounds to exactly 0 may hide its
+      // sign, so all three are recomputed in double from the float32 sheared
+      // coordinates — each product of two float32s is exact in double and the
+      // difference is rounded once, so the sign is the exact one — and
+      // rounded back to float32. Otherwise U, V, W are float32 throughout.
+      U = f64(Cx * By - Cy * Bx);
+      V = f64(Ax * Cy - Ay * Cx);
+      W = f64(Bx * Ay - By * Ax);
+    }
+    // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
+    const outside = (bit(U < 0) | bit(V < 0) | bit(W < 0)) & (bit(U > 0) | bit(V > 0) | bit(W > 0));
+    // Without steps to fill, an outside ray stops here, before the division
+    // (as in the paper); with steps the page needs det, t, α, β, γ anyway.
+    if (outside === 1 && s === undefined) {
+      out[m] = Infinity;
+      continue;
+    }
+    const det = U + V + W;
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
+    const inv = det === 0 ? NaN : 1 / det;
+    const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
+    const t = T * inv;
+    const culled = cull && det < 0;
+    if (s !== undefined) {
+      const beta = V * inv;
+      const gamma = W * inv;
+      fillCommon(s, beta, gamma, U * inv, t, det, det > 0, culled);
+      clearCramer(s);
+    }
+    const inside = (outside ^ 1) & bit(!culled) & bit(t >= tMin) & bit(t <= tMax);
+    let tk = Infinity;
+    if (inside === 1 && (F32 ? triangleInputCode32(rays, ri, tris, pj) === OK : valid(rays, ri, tris, pj))) {
+      tk = t + 0; // +0, never −0
+      hits++;
+    }
+    out[m] = tk;
+  }
+  return hits;
+};
