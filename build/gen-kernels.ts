@@ -9,7 +9,7 @@
 //
 // What float32 rounds: every read of the input arrays (the kernel's first two
 // parameters) and the result of every +, −, ×, ÷ and Math.sqrt. Exact
-// operations are left alone (negation, Math.abs, comparisons), and so is the
+// operations are left alone (negation, Math.abs, comparisons, x + 0), and so is the
 // integer arithmetic: for-loop headers, array indices, ++/--, compound
 // assignments (`hits += hit`) and expressions marked integer with `| 0`. A numeric literal that float32 cannot hold is
 // an error, so no constant is silently rounded.
@@ -183,7 +183,9 @@ class Emitter {
         return this.splice(node, false);
       // `x | 0`: integer arithmetic, declared so.
       if (op === ts.SyntaxKind.BarToken && node.right.getText(this.sf) === '0') return this.splice(node, false);
-      if (f32 && round && ROUNDED.has(op)) return `fr(${this.splice(node, round)})`;
+      // x + 0 (which turns −0 into +0) is exact: nothing to round.
+      const plusZero = op === ts.SyntaxKind.PlusToken && node.right.getText(this.sf) === '0';
+      if (f32 && round && ROUNDED.has(op) && !plusZero) return `fr(${this.splice(node, round)})`;
     }
     if (ts.isCallExpression(node)) {
       const callee = node.expression.getText(this.sf);

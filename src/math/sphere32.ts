@@ -104,7 +104,7 @@ export const sphereStable32: SphereKernel = function (rays, spheres, out, n, tMi
       } else {
         // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0 in IEEE
         // arithmetic, so a root at the origin reads 0 as in the other methods.
-        const ta = fr(fr(C / q) + 0);
+        const ta = fr(C / q) + 0;
         const tb = fr(q / A);
         t0 = ta < tb ? ta : tb;
         t1 = ta < tb ? tb : ta;

@@ -63,7 +63,7 @@ export const triangleCramer32: TriangleKernel = function (rays, tris, out, n, tM
       bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(fr(beta + gamma) <= 1) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;
     if (inside === 1 && triangleInputCode32(rays, ri, tris, pj) === OK) {
-      tk = fr(t + 0); // +0, never −0
+      tk = t + 0; // +0, never −0
       hits++;
     }
     out[m] = tk;
@@ -124,7 +124,7 @@ export const triangleMollerTrumbore32: TriangleKernel = function (rays, tris, ou
       bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(fr(beta + gamma) <= 1) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;
     if (inside === 1 && triangleInputCode32(rays, ri, tris, pj) === OK) {
-      tk = fr(t + 0); // +0, never −0
+      tk = t + 0; // +0, never −0
       hits++;
     }
     out[m] = tk;
@@ -208,7 +208,7 @@ export const triangleWatertight32: TriangleKernel = function (rays, tris, out, n
     const inside = (outside ^ 1) & bit(!culled) & bit(t >= tMin) & bit(t <= tMax);
     let tk = Infinity;
     if (inside === 1 && triangleInputCode32(rays, ri, tris, pj) === OK) {
-      tk = fr(t + 0); // +0, never −0
+      tk = t + 0; // +0, never −0
       hits++;
     }
     out[m] = tk;
