@@ -65,6 +65,8 @@ class Emitter {
   readonly f32: boolean;
   /** The input arrays of the kernel being emitted (their reads are rounded). */
   inputs = new Set<string>();
+  /** While emitting a copy of an unrolled loop body: identifiers replaced (locals renamed, loop variables offset). */
+  subst = new Map<string, string>();
 
   constructor(path: string, text: string, precision: Precision) {
     this.text = text;
@@ -145,17 +147,75 @@ class Emitter {
     return out + this.text.slice(p, node.end);
   }
 
+  /**
+   * A loop marked `// unroll U`: its header `for (let v = …, …; v < n; v++, w += c, …)`
+   * becomes U iterations per pass — the body's statements emitted U times,
+   * interleaved statement by statement (copy c with its locals renamed and
+   * each loop variable w read as w + c·step) — then the original loop for
+   * the rest. A statement of the body must not depend on another copy's
+   * (shared scratch is used within one statement), and `continue` is not
+   * allowed in it.
+   */
+  unrolled(node: ts.ForStatement, U: number, round: boolean): string {
+    const init = node.initializer;
+    if (!init || !ts.isVariableDeclarationList(init)) this.fail(node, 'unroll: the loop declares its variables');
+    const cond = node.condition;
+    if (!cond || !ts.isBinaryExpression(cond) || cond.operatorToken.kind !== ts.SyntaxKind.LessThanToken)
+      this.fail(node, 'unroll: the condition is v < n');
+    const counter = cond.left.getText(this.sf);
+    const bound = cond.right.getText(this.sf);
+    const steps = new Map<string, number>();
+    const incs = node.incrementor ? flatten(node.incrementor) : [];
+    for (const e of incs) {
+      if (ts.isPostfixUnaryExpression(e) && e.operator === ts.SyntaxKind.PlusPlusToken)
+        steps.set(e.operand.getText(this.sf), 1);
+      else if (ts.isBinaryExpression(e) && e.operatorToken.kind === ts.SyntaxKind.PlusEqualsToken)
+        steps.set(e.left.getText(this.sf), Number(e.right.getText(this.sf)));
+      else this.fail(e, 'unroll: increments are v++ or v += constant');
+    }
+    const body = node.statement;
+    if (!ts.isBlock(body)) this.fail(node, 'unroll: the body is a block');
+    const locals = new Set<string>();
+    const visit = (n: ts.Node) => {
+      if (ts.isVariableDeclaration(n) && ts.isIdentifier(n.name)) locals.add(n.name.text);
+      if (ts.isContinueStatement(n) || ts.isBreakStatement(n)) this.fail(n, 'unroll: no continue or break in the body');
+      ts.forEachChild(n, visit);
+    };
+    visit(body);
+    const copies: string[][] = [];
+    for (let c = 0; c < U; c++) {
+      this.subst = new Map();
+      if (c > 0) {
+        for (const l of locals) this.subst.set(l, `${l}_${c}`);
+        for (const [v, st] of steps) this.subst.set(v, `(${v} + ${c * st})`);
+      }
+      copies.push(body.statements.map((x) => (c === 0 ? this.withTrivia(x, round) : '\n' + this.gen(x, round))));
+      this.subst = new Map();
+    }
+    const interleaved = body.statements.map((_, q) => copies.map((cp) => cp[q]).join('')).join('');
+    const decls = init.getText(this.sf);
+    const head = `for (; ${counter} + ${U - 1} < ${bound}; ${[...steps].map(([v, st]) => `${v} += ${U * st}`).join(', ')})`;
+    const tail = `for (; ${counter} < ${bound}; ${incs.map((e) => e.getText(this.sf)).join(', ')})`;
+    return `{\n${decls};\n// ${U} at a time (unrolled by build/gen-kernels.ts), then the rest\n${head} {${interleaved}\n}\n${tail}${this.withTrivia(body, round)}\n}`;
+  }
+
   gen(node: ts.Node, round: boolean): string {
     const f32 = this.f32;
     if (ts.isIdentifier(node) && node.text === 'F32') return String(f32);
+    if (ts.isIdentifier(node) && this.subst.has(node.text)) {
+      const named = ts.isPropertyAccessExpression(node.parent) && node.parent.name === node;
+      if (!named) return this.subst.get(node.text)!;
+    }
     if (ts.isNumericLiteral(node) && f32 && round) {
       const v = Number(node.text);
       if (Math.fround(v) !== v) this.fail(node, `the literal ${node.text} is not a float32 (mark it F32 ? … : …)`);
     }
     if (ts.isIfStatement(node)) {
       const c = this.constant(node.expression);
-      if (c === true) return this.branch(node.thenStatement, round);
-      if (c === false) return node.elseStatement ? this.branch(node.elseStatement, round) : '';
+      // Folded as the else of another if: keep it one statement.
+      const wrap = (x: string) => (ts.isIfStatement(node.parent) && node.parent.elseStatement === node ? `{${x}}` : x);
+      if (c === true) return wrap(this.branch(node.thenStatement, round));
+      if (c === false) return node.elseStatement ? wrap(this.branch(node.elseStatement, round)) : wrap('');
       if (!/\bF32\b/.test(node.expression.getText(this.sf))) return this.splice(node, round);
       const cond = this.condition(node.expression, round);
       const then = this.withTrivia(node.thenStatement, round);
@@ -167,7 +227,12 @@ class Emitter {
       const c = this.constant(node.condition);
       if (c !== undefined) return `(${this.gen(c ? node.whenTrue : node.whenFalse, round)})`;
     }
-    if (ts.isForStatement(node)) return this.splice(node, round, (k) => (k === node.statement ? round : false));
+    if (ts.isForStatement(node)) {
+      // `// unroll N`, or `// unroll N float64` for the float64 kernel only.
+      const unroll = /\/\/ unroll (\d+)( float64)?/.exec(this.text.slice(node.pos, node.getStart(this.sf)));
+      if (unroll && !(unroll[2] && f32)) return this.unrolled(node, Number(unroll[1]), round);
+      return this.splice(node, round, (k) => (k === node.statement ? round : false));
+    }
     if (ts.isElementAccessExpression(node)) {
       const s = this.splice(node, round, (k) => (k === node.argumentExpression ? false : round));
       const input = ts.isIdentifier(node.expression) && this.inputs.has(node.expression.text);
@@ -213,6 +278,13 @@ class Emitter {
     }
     return this.splice(node, round);
   }
+}
+
+/** The expressions of a comma list. */
+function flatten(e: ts.Expression): ts.Expression[] {
+  return ts.isBinaryExpression(e) && e.operatorToken.kind === ts.SyntaxKind.CommaToken
+    ? [...flatten(e.left), ...flatten(e.right)]
+    : [e];
 }
 
 /** A kernel: `export const name: SphereKernel = function name(rays, …) { … };` (its first parameter is `rays`). */
@@ -261,8 +333,15 @@ function collectTargets(e: ts.Expression, into: Set<string>): void {
   }
 }
 
-/** Drops import specifiers the module does not use, and imports left empty. */
+/** Drops import specifiers the module does not use, imports left empty, and unused module-level constants. */
 function pruneImports(text: string): string {
+  const consts = ts.createSourceFile('x.ts', text, ts.ScriptTarget.Latest, true, ts.ScriptKind.TS);
+  for (const st of [...consts.statements].reverse()) {
+    if (!ts.isVariableStatement(st) || st.modifiers?.some((m) => m.kind === ts.SyntaxKind.ExportKeyword)) continue;
+    const names = st.declarationList.declarations.map((d) => d.name.getText(consts));
+    const rest = text.slice(0, st.pos) + text.slice(st.end);
+    if (names.every((nm) => !new RegExp(`\\b${nm}\\b`).test(rest))) text = text.slice(0, st.pos) + text.slice(st.end);
+  }
   const sf = ts.createSourceFile('x.ts', text, ts.ScriptTarget.Latest, true, ts.ScriptKind.TS);
   const imports = sf.statements.filter(ts.isImportDeclaration);
   const body = text.slice(imports.length ? imports[imports.length - 1].end : 0);
@@ -306,9 +385,8 @@ function emit(templatePath: string, f64Path: string, precision: Precision): stri
       out += st.getText(em.sf).replace(/(['"]).*\1;?$/, `'${local}';`) + '\n';
       continue;
     }
-    if (f32 && !kernelOf(st)) {
-      const name = ts.isFunctionDeclaration(st) ? st.name?.text : undefined;
-      if (name) helpers.push(name);
+    if (f32 && ts.isFunctionDeclaration(st)) {
+      if (st.name) helpers.push(st.name.text);
       continue;
     }
     if (f32) {
@@ -324,6 +402,10 @@ function emit(templatePath: string, f64Path: string, precision: Precision): stri
       /\n(import )/,
       `\nimport { ${helpers.join(', ')} } from './${f64Path.replace('src/math/', '').replace(/\.ts$/, '')}';\n$1`,
     );
+  // The unroll directives are spent: drop them.
+  out = out.replace(/\n[ \t]*\/\/ unroll \d+( float64)?[ \t]*(?=\n)/g, '');
+  // An unrolled copy reads rays[(i + 6) + 3]: fold the constants (rays[i + 9]).
+  out = out.replace(/\[\((\w+) \+ (\d+)\) \+ (\d+)\]/g, (_, v, a, b) => `[${v} + ${Number(a) + Number(b)}]`);
   return pruneImports(constify(out));
 }
 

@@ -1,39 +1,38 @@
 // npm run bench: the batch kernels against three.js's Ray on the same 64k
-// rays and primitives, interleaved in one process (speed), and every method ×
-// precision on the hard-case families against exact (error), three.js
-// included. Prints the table; writes bench-results/report.json, report.md and
-// report.svg (speed against error, log axes, Pareto front marked).
+// rays and primitives — two peers, P1 (three.js objects per test) and P2
+// (three.js used well: one reused Ray), each timed interleaved with each
+// kernel in a fresh process (speed) — and every method × precision on the
+// hard-case families against exact (error), three.js included. Prints the
+// table; writes bench-results/report.json, report.md and report.svg (speed
+// against error, log axes, Pareto front marked).
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import type { Precision } from '../math';
-import { makePeerData, peerSpheres, peerTriangles, THREE_REVISION } from '../scene/threePeer';
 import {
   buildEntries,
   kernel,
+  label,
+  PEERS,
+  peerContestant,
   ROBUST,
   ROBUST_BASE,
   SPHERE_CONTENDERS,
   TRIANGLE_CONTENDERS,
   type Contender,
+  type PeerId,
 } from './entries';
-import { timePairs, type PairTiming } from './harness';
+import { median, timePairs, type PairTiming } from './harness';
+import { THREE_REVISION } from './peers/threePeer';
 import { markdown, svg } from './report';
 import { makeScene } from './scene';
 
+type Kind = 'sphere' | 'triangle';
 const n = Number(process.env.BENCH_N ?? 65536);
 const rounds = Number(process.env.BENCH_ROUNDS ?? 21);
-const scene = makeScene(n);
-const out = new Float64Array(n);
-const peer = makePeerData(scene.sphereRays, scene.spheres, new Float64Array(0));
-const peerT = makePeerData(scene.triangleRays, new Float64Array(0), scene.triangles);
 
-type M = Contender;
-const sphereMethods = SPHERE_CONTENDERS;
-const triangleMethods = TRIANGLE_CONTENDERS;
-
-// Each kernel is timed against three.js's Ray in a pair of its own, in a fresh
-// node process: what ran before changes the JIT's choices and the peer's cache
+// Each kernel is timed against a peer in a pair of its own, in a fresh node
+// process: what ran before changes the JIT's choices and the peer's cache
 // behaviour (measured: the same textbook kernel at 37 or 65 M tests/s, three.js's
 // sphere test at 34 or 49, depending on the company), so no pair inherits
 // another's state.
@@ -44,59 +43,110 @@ function inChild(args: string[]): PairTiming {
   return JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming;
 }
 
-// In a child: one kernel against three.js's Ray (--pair kind method precision),
-// or robust against the method it refines (--base kind); print the timing.
-const three = (kind: string) =>
-  kind === 'sphere'
-    ? { name: 'three.js Ray', run: () => peerSpheres(peer) }
-    : { name: 'three.js Ray', run: () => peerTriangles(peerT) };
+// In a child: one kernel against a peer (--pair kind method precision
+// [--peer P1|P2]), or robust against the method it refines (--base kind);
+// print the timing.
 const pairArg = process.argv.indexOf('--pair');
 const baseArg = process.argv.indexOf('--base');
 if (pairArg >= 0 || baseArg >= 0) {
-  const kind = process.argv[Math.max(pairArg, baseArg) + 1] as 'sphere' | 'triangle';
+  const kind = process.argv[Math.max(pairArg, baseArg) + 1] as Kind;
   const [method, precision] = process.argv.slice(pairArg + 2);
+  const peerArg = process.argv.indexOf('--peer');
+  const peer = (peerArg >= 0 ? process.argv[peerArg + 1] : 'P1') as PeerId;
+  const scene = makeScene(n);
+  const out = new Float64Array(n);
   const [t] =
     pairArg >= 0
-      ? timePairs(three(kind), [kernel(kind, { method, precision: precision as Precision }, scene, out)], n, rounds)
+      ? timePairs(
+          peerContestant(peer, kind, scene),
+          [kernel(kind, { method, precision: precision as Precision }, scene, out)],
+          n,
+          rounds,
+        )
       : timePairs(kernel(kind, ROBUST_BASE[kind], scene, out), [kernel(kind, ROBUST, scene, out)], n, rounds);
   console.log(JSON.stringify(t));
   process.exit(0);
 }
 
-// Three fresh processes per pair; the one with the median ratio is reported.
+// REPEATS fresh processes per pair, the repeats interleaved (every pair once,
+// then every pair again), so drift in the machine's load falls on all pairs
+// alike; the run with the median ratio is reported.
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
-function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
-  const runs = Array.from({ length: REPEATS }, () => inChild(['--pair', kind, m.method, m.precision])).sort(
-    (a, b) => a.ratio - b.ratio,
-  );
-  return runs[runs.length >> 1];
+const pairs: { kind: Kind; m: Contender; peer: PeerId }[] = [];
+for (const [kind, ms] of [
+  ['sphere', SPHERE_CONTENDERS],
+  ['triangle', TRIANGLE_CONTENDERS],
+] as const)
+  for (const m of ms) for (const peer of PEERS) pairs.push({ kind, m, peer });
+const runs = pairs.map(() => [] as PairTiming[]);
+const baseRuns = { sphere: [] as number[], triangle: [] as number[] };
+for (let r = 0; r < REPEATS; r++) {
+  pairs.forEach((p, i) => runs[i].push(inChild(['--pair', p.kind, p.m.method, p.m.precision, '--peer', p.peer])));
+  for (const kind of ['sphere', 'triangle'] as const) baseRuns[kind].push(inChild(['--base', kind]).ratio);
 }
-const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
-const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
-
-function baseRatio(kind: 'sphere' | 'triangle'): number {
-  const runs = Array.from({ length: REPEATS }, () => inChild(['--base', kind]).ratio).sort((a, b) => a - b);
-  return runs[runs.length >> 1];
-}
-const robustVsBase = { sphere: baseRatio('sphere'), triangle: baseRatio('triangle') };
+const medianRun = (ts: PairTiming[]) => [...ts].sort((a, b) => a.ratio - b.ratio)[ts.length >> 1];
+const timing = (kind: Kind, m: Contender, peer: PeerId) =>
+  medianRun(runs[pairs.findIndex((p) => p.kind === kind && p.m === m && p.peer === peer)]);
+const times = (kind: Kind, ms: Contender[], peer: PeerId) => ms.map((m) => timing(kind, m, peer));
+const robustVsBase = { sphere: median(baseRuns.sphere), triangle: median(baseRuns.triangle) };
 
 // Errors on the hard cases.
-const entries = buildEntries(sphereTimes, triangleTimes, 400);
+const entries = buildEntries(
+  { P1: times('sphere', SPHERE_CONTENDERS, 'P1'), P2: times('sphere', SPHERE_CONTENDERS, 'P2') },
+  { P1: times('triangle', TRIANGLE_CONTENDERS, 'P1'), P2: times('triangle', TRIANGLE_CONTENDERS, 'P2') },
+  400,
+);
+
+/** Every kernel's ratio against each peer, from its own interleaved pairs. */
+function speedTable(): string {
+  const rows = ['| kernel | M tests/s (pair with P1) | × P1 | × P2 |', '|---|---:|---:|---:|'];
+  for (const [kind, ms] of [
+    ['sphere', SPHERE_CONTENDERS],
+    ['triangle', TRIANGLE_CONTENDERS],
+  ] as const) {
+    const p1 = median(ms.map((m) => timing(kind, m, 'P1').peerMTestsPerS));
+    const p2 = median(ms.map((m) => timing(kind, m, 'P2').peerMTestsPerS));
+    rows.push(`| ${kind}: three.js P1 | ${p1.toFixed(1)} | 1.00 | ${(p1 / p2).toFixed(2)} |`);
+    rows.push(`| ${kind}: three.js P2 | ${p2.toFixed(1)} | ${(p2 / p1).toFixed(2)} | 1.00 |`);
+    for (const m of ms) {
+      const a = timing(kind, m, 'P1'),
+        b = timing(kind, m, 'P2');
+      rows.push(`| ${kind} ${label(m)} | ${a.mTestsPerS.toFixed(1)} | ${a.ratio.toFixed(2)} | ${b.ratio.toFixed(2)} |`);
+    }
+  }
+  return rows.join('\n');
+}
 
 const cpu = cpus()[0]?.model ?? 'unknown CPU';
 const ofRuns = REPEATS === 1 ? 'one run' : `the median of ${REPEATS}`;
 const header = [
-  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (${ofRuns}), the ratio from that pair;`,
-  `errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
+  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with each three.js peer in fresh processes (${ofRuns}, the repeats interleaved), the ratio from that pair.`,
+  `Peers: P1 is three.js's Ray over three.js objects made once per test (a Ray and a Sphere or three Vector3s each); P2 is three.js used well, one Ray, Sphere and three Vector3s reused and filled from the packed arrays per test. Both give three.js's verdicts.`,
+  `Errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
   `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
   `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}): sphere robust/stable ${robustVsBase.sphere.toFixed(2)}, triangle robust/watertight ${robustVsBase.triangle.toFixed(2)} (the precision issue's target: 0.60 each).`,
+  '',
+  '### Speed against both peers',
+  '',
+  speedTable(),
 ].join('\n');
 const md = markdown(entries, header);
 console.log(md);
 mkdirSync('bench-results', { recursive: true });
+const speed = pairs.map((p) => ({
+  kind: p.kind,
+  method: p.m.method,
+  precision: p.m.precision,
+  peer: p.peer,
+  ...timing(p.kind, p.m, p.peer),
+}));
 writeFileSync(
   'bench-results/report.json',
-  JSON.stringify({ node: process.version, cpu, three: THREE_REVISION, n, rounds, robustVsBase, entries }, null, 2),
+  JSON.stringify(
+    { node: process.version, cpu, three: THREE_REVISION, n, rounds, repeats: REPEATS, robustVsBase, speed, entries },
+    null,
+    2,
+  ),
 );
 writeFileSync('bench-results/report.md', md + '\n');
 writeFileSync('bench-results/report.svg', svg(entries, 'raylab: speed against wrong verdicts on the hard cases'));

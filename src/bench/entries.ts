@@ -1,6 +1,7 @@
 // What the CLI and the page's worker share: the contestants (every method ×
-// precision with a kernel) and turning timings into report entries with the
-// hard-case error figures, three.js included.
+// precision with a batch kernel, from the registry), the two three.js peers,
+// and turning timings into report entries with the hard-case error figures,
+// three.js included.
 import {
   batchCombinations,
   intersectSpheres,
@@ -9,7 +10,15 @@ import {
   type SphereBatchOptions,
   type TriangleBatchOptions,
 } from '../math';
-import { peerSphereTs, peerTriangleTs } from '../scene/threePeer';
+import {
+  makePeerData,
+  peer2Spheres,
+  peer2Triangles,
+  peerSpheres,
+  peerSphereTs,
+  peerTriangles,
+  peerTriangleTs,
+} from './peers/threePeer';
 import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
 import { median, type Contestant, type PairTiming } from './harness';
 import type { BenchScene } from './scene';
@@ -42,50 +51,64 @@ export const ROBUST_BASE = {
 } as const satisfies Record<string, Contender>;
 export const ROBUST: Contender = { method: 'robust', precision: 'float64' };
 
-/** Report entries: three.js first, then each contender, timings in contender order. */
-export function buildEntries(sphereTimes: PairTiming[], triangleTimes: PairTiming[], cases: number): Entry[] {
-  const sf = sphereFamilies(cases);
-  const tf = triangleFamilies(cases);
+/** The peers: P1, three.js objects per test (as a scene graph holds them); P2, one reused Ray filled from the arrays. */
+export const PEERS = ['P1', 'P2'] as const;
+export type PeerId = (typeof PEERS)[number];
+export const PEER_NAMES: Record<PeerId, string> = {
+  P1: 'three.js Ray',
+  P2: 'three.js Ray, reused (P2)',
+};
+
+/** A peer over the ordinary scene, as a contestant for the harness (P1 builds its objects here, once). */
+export function peerContestant(peer: PeerId, kind: 'sphere' | 'triangle', scene: BenchScene): Contestant {
+  const name = PEER_NAMES[peer];
+  const { n } = scene;
+  if (peer === 'P2')
+    return kind === 'sphere'
+      ? { name, run: () => peer2Spheres(scene.sphereRays, scene.spheres, n) }
+      : { name, run: () => peer2Triangles(scene.triangleRays, scene.triangles, n) };
+  if (kind === 'sphere') {
+    const data = makePeerData(scene.sphereRays, scene.spheres, new Float64Array(0));
+    return { name, run: () => peerSpheres(data) };
+  }
+  const data = makePeerData(scene.triangleRays, new Float64Array(0), scene.triangles);
+  return { name, run: () => peerTriangles(data) };
+}
+
+/** Timings per peer, one per contender in contender order. */
+export type PeerTimings = Record<PeerId, PairTiming[]>;
+
+/**
+ * Report entries: the two peers first (ratio: against P1, as the kernels'),
+ * then each contender (its ratio against P1; the CLI lists P2's beside).
+ */
+export function buildEntries(sphereTimes: PeerTimings, triangleTimes: PeerTimings, cases: number): Entry[] {
   const entries: Entry[] = [];
-  entries.push({
-    name: 'three.js Ray',
-    kind: 'sphere',
-    mTestsPerS: median(sphereTimes.map((t) => t.peerMTestsPerS)),
-    ratio: 1,
-    families: sf.map((f) => {
+  const groups = [
+    { kind: 'sphere', times: sphereTimes, ms: SPHERE_CONTENDERS, fams: sphereFamilies(cases) },
+    { kind: 'triangle', times: triangleTimes, ms: TRIANGLE_CONTENDERS, fams: triangleFamilies(cases) },
+  ] as const;
+  for (const { kind, times, ms, fams } of groups) {
+    // three.js's verdicts are the same for both peers: one set of error figures.
+    const families = fams.map((f) => {
       const ts = new Float64Array(f.exact.length);
-      peerSphereTs(f.rays, f.spheres, ts);
+      if (f.kind === 'sphere') peerSphereTs(f.rays, f.spheres, ts);
+      else peerTriangleTs(f.rays, f.triangles, ts);
       return compare(f, ts, 'three.js', 'float64');
-    }),
-  });
-  SPHERE_CONTENDERS.forEach((m, k) =>
-    entries.push({
-      name: label(m),
-      kind: 'sphere',
-      mTestsPerS: sphereTimes[k].mTestsPerS,
-      ratio: sphereTimes[k].ratio,
-      families: sf.map((f) => measure(f, m.method, m.precision)),
-    }),
-  );
-  entries.push({
-    name: 'three.js Ray',
-    kind: 'triangle',
-    mTestsPerS: median(triangleTimes.map((t) => t.peerMTestsPerS)),
-    ratio: 1,
-    families: tf.map((f) => {
-      const ts = new Float64Array(f.exact.length);
-      peerTriangleTs(f.rays, f.triangles, ts);
-      return compare(f, ts, 'three.js', 'float64');
-    }),
-  });
-  TRIANGLE_CONTENDERS.forEach((m, k) =>
-    entries.push({
-      name: label(m),
-      kind: 'triangle',
-      mTestsPerS: triangleTimes[k].mTestsPerS,
-      ratio: triangleTimes[k].ratio,
-      families: tf.map((f) => measure(f, m.method, m.precision)),
-    }),
-  );
+    });
+    const p1 = median(times.P1.map((t) => t.peerMTestsPerS)),
+      p2 = median(times.P2.map((t) => t.peerMTestsPerS));
+    entries.push({ name: PEER_NAMES.P1, kind, mTestsPerS: p1, ratio: 1, families });
+    entries.push({ name: PEER_NAMES.P2, kind, mTestsPerS: p2, ratio: p2 / p1, families });
+    ms.forEach((m, k) =>
+      entries.push({
+        name: label(m),
+        kind,
+        mTestsPerS: times.P1[k].mTestsPerS,
+        ratio: times.P1[k].ratio,
+        families: fams.map((f) => measure(f, m.method, m.precision)),
+      }),
+    );
+  }
   return entries;
 }

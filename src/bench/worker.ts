@@ -1,18 +1,24 @@
 // The speed-against-error harness in a Web Worker, for the page's "Speed vs
-// error" view: the same kernels, peer and hard cases as `npm run bench`, run in
+// error" view: the same kernels, peers and hard cases as `npm run bench`, run in
 // the reader's browser without blocking the page. Messages: { type: 'run' }
 // in; { type: 'progress', done, total, label } and { type: 'done', entries,
 // svg, header } out; and { type: 'cracks', options } in, { type: 'cracks',
 // image } out (the page's crack view, src/bench/cracks.ts).
-import { makePeerData, peerSpheres, peerTriangles } from '../scene/threePeer';
 import { castCracks, type CrackOptions } from './cracks';
-import { buildEntries, kernel, ROBUST, ROBUST_BASE, SPHERE_CONTENDERS, TRIANGLE_CONTENDERS } from './entries';
+import {
+  buildEntries,
+  kernel,
+  PEERS,
+  peerContestant,
+  ROBUST,
+  ROBUST_BASE,
+  SPHERE_CONTENDERS,
+  TRIANGLE_CONTENDERS,
+  type PeerTimings,
+} from './entries';
 import { timePairs } from './harness';
 import { svg } from './report';
 import { makeScene } from './scene';
-
-const SPHERE = SPHERE_CONTENDERS;
-const TRIANGLE = TRIANGLE_CONTENDERS;
 
 const post = (m: unknown) => (self as unknown as { postMessage(m: unknown): void }).postMessage(m);
 
@@ -23,24 +29,23 @@ function run(n: number, rounds: number, cases: number): void {
   step('making the ordinary scene');
   const scene = makeScene(n);
   const out = new Float64Array(n);
-  const peer = makePeerData(scene.sphereRays, scene.spheres, new Float64Array(0));
-  const peerT = makePeerData(scene.triangleRays, new Float64Array(0), scene.triangles);
-  step('timing the sphere kernels');
-  const st = timePairs(
-    { name: 'three.js Ray', run: () => peerSpheres(peer) },
-    SPHERE.map((m) => kernel('sphere', m, scene, out)),
-    n,
-    rounds,
-    5,
-  );
-  step('timing the triangle kernels');
-  const tt = timePairs(
-    { name: 'three.js Ray', run: () => peerTriangles(peerT) },
-    TRIANGLE.map((m) => kernel('triangle', m, scene, out)),
-    n,
-    rounds,
-    5,
-  );
+  /** Each kernel in a pair with each peer, interleaved. */
+  const timed = (kind: 'sphere' | 'triangle', ms: typeof SPHERE_CONTENDERS): PeerTimings => {
+    const [P1, P2] = PEERS.map((peer) =>
+      timePairs(
+        peerContestant(peer, kind, scene),
+        ms.map((m) => kernel(kind, m, scene, out)),
+        n,
+        rounds,
+        5,
+      ),
+    );
+    return { P1, P2 };
+  };
+  step('timing the sphere kernels against both three.js peers');
+  const st = timed('sphere', SPHERE_CONTENDERS);
+  step('timing the triangle kernels against both three.js peers');
+  const tt = timed('triangle', TRIANGLE_CONTENDERS);
   step('robust against stable and watertight');
   const [rs, rt] = (['sphere', 'triangle'] as const).map(
     (k) => timePairs(kernel(k, ROBUST_BASE[k], scene, out), [kernel(k, ROBUST, scene, out)], n, rounds, 5)[0],

@@ -2,16 +2,8 @@
 // is a coin toss, and a mispredicted branch costs more than the arithmetic of
 // a whole test (measured: the sphere loop ran 2× faster on the same data
 // sorted so that hits came first), so the kernels decide with comparisons
-// turned into 0/1 and pick between doubles through two slots.
+// turned into 0/1 and pick their output from two slots ([+Infinity, t]
+// indexed by the hit bit: build/kernels/sphere.ts, PICK).
 
 /** A comparison as 0 or 1: `| 0` converts the boolean without a jump in V8. */
 export const bit = (b: boolean): number => (b as unknown as number) | 0;
-
-const SEL = new Float64Array(2);
-
-/** flag ? ifOne : ifZero for flag ∈ {0, 1}, without a branch. */
-export function select(flag: number, ifOne: number, ifZero: number): number {
-  SEL[0] = ifZero;
-  SEL[1] = ifOne;
-  return SEL[flag];
-}

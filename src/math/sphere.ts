@@ -14,17 +14,33 @@
 // d need not be unit length.
 //
 // Callers pass tMax ≤ Number.MAX_VALUE (the trace and the kernels clamp +∞ to
-// it), so an infinite root can never count as a hit. Bad input is checked on
-// hits only (a miss is +Infinity either way), with the same test the trace
-// uses to say why.
+// it), so an infinite root can never count as a hit. Bad input is a miss, and
+// the kernels check only what NaN and ±∞ do not already make one: r > 0 (a
+// zero radius would let a rounding error hit a point). Every other bad input
+// makes t NaN or ±∞ on every path, and no such t lies in [tMin, tMax]: f =
+// e − c infinite gives C = +∞ and B² − 4AC = ∞ − ∞ (stable: h/A or |l|
+// infinite); r = +∞ gives roots ∓∞; d = 0, or d·d underflowing to 0, gives
+// 1/(2A) = ∞ against −B ∓ √disc = 0 or a B too small to square (textbook), or
+// h/A infinite or NaN (stable); d·d = ∞ gives 1/(2A) = 0 against an infinite
+// √disc, or h/A NaN. tests/math/invalid.test.ts tries every input position
+// with NaN and ±∞, zero and tiny directions, and random spoilt inputs. The
+// trace says why with validate.ts's test before it calls the kernel.
+//
+// Written for V8 (measured against three.js's Ray, src/bench): what the loop
+// reads from outside (tMin, tMax, scratch) is copied to locals first; the
+// output is picked without a branch (a hit is a coin toss on the benchmark's
+// scene, and a mispredicted branch costs more than the arithmetic); the loops
+// marked `unroll N` run N rays per pass, interleaved, for the out-of-order core to
+// overlap their division and square-root chains (build/gen-kernels.ts writes the copies).
 
-import { bit, select } from './bits';
+import { bit } from './bits';
 import type { SphereKernel } from './registry';
 import type { SphereSteps } from './types';
 
 /**
  * The validity test of validate.ts (sphereInputCode === OK) as 0/1 without
- * branches: every input finite, d·d in (0, ∞), r > 0. x·0 is 0 for finite x
+ * branches, for robust.ts (these kernels need less: see the top of this
+ * file): every input finite, d·d in (0, ∞), r > 0. x·0 is 0 for finite x
  * and NaN otherwise; A·0 === 0 and A > 0 say d is finite, nonzero and d·d
  * neither overflows nor underflows.
  */
@@ -41,6 +57,18 @@ export function validBits(
   const z = ox * 0 + oy * 0 + (oz * 0 + cx * 0) + (cy * 0 + cz * 0 + (A * 0 + r * 0));
   return bit(z === 0) & bit(r > 0) & bit(A > 0);
 }
+
+/** Rays per block of stable's two passes (the survivors' indices fit in SURVIVORS). */
+const BLOCK = 256;
+const SURVIVORS = new Int32Array(BLOCK);
+/** The filter's slack on A|f|² (see sphereStable): 64u, twice what the error bound needs. */
+const SLACK_F = 2 ** -47;
+/** Floors that keep the filter's products clear of underflow (see sphereStable). */
+const TINY = 2 ** -900;
+const TINY_A = 2 ** -500;
+
+/** Two slots to pick a kernel's output from without a branch: [+Infinity, t] indexed by hit (0 or 1). */
+const PICK = new Float64Array([Infinity, 0]);
 
 /** Writes a method's steps for the trace (B and the discriminant as the method formed them; l NaN when it has none). */
 export function fillSphere(
@@ -80,37 +108,135 @@ export function fillSphere(
  * and tests/stability asserts that it still does: that is the lesson.
  */
 export const sphereTextbook: SphereKernel = function (rays, spheres, out, n, tMin, tMax, s) {
+  const lo = tMin,
+    hi = tMax,
+    sel = PICK;
   let hits = 0;
-  for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
-    const dx = rays[i + 3],
-      dy = rays[i + 4],
-      dz = rays[i + 5];
-    const r = spheres[j + 3];
-    const fx = rays[i] - spheres[j];
-    const fy = rays[i + 1] - spheres[j + 1];
-    const fz = rays[i + 2] - spheres[j + 2];
-    const A = dx * dx + dy * dy + dz * dz;
-    const B = 2 * (dx * fx + dy * fy + dz * fz);
-    const C = fx * fx + fy * fy + fz * fz - r * r;
-    const disc = B * B - 4 * A * C;
-    // disc < 0 (or NaN): no real root; √ gives NaN and every test below fails.
-    const sq = Math.sqrt(disc);
-    // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
-    // One division, 1/(2A), shared by both roots (each root then has two
-    // roundings where (−B ∓ √disc)/(2A) has one; the bound counts them).
-    const inv2A = 0.5 / A;
-    const t0 = (-B - sq) * inv2A;
-    const t1 = (-B + sq) * inv2A;
-    // The nearest root in [tMin, tMax]: t0 if it is ≥ tMin, else t1.
-    // Branch-free (bits.ts): a hit is a coin toss on the benchmark's scene.
-    const t = select(bit(t0 >= tMin), t0, t1);
-    const hit =
-      bit(t >= tMin) &
-      bit(t <= tMax) &
-      validBits(rays[i], rays[i + 1], rays[i + 2], spheres[j], spheres[j + 1], spheres[j + 2], r, A);
-    if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
-    out[k] = select(hit, t, Infinity);
-    hits += hit;
+  {
+    let k = 0,
+      i = 0,
+      j = 0;
+    // 4 at a time (unrolled by build/gen-kernels.ts), then the rest
+    for (; k + 3 < n; k += 4, i += 24, j += 16) {
+      const dx = rays[i + 3],
+        dy = rays[i + 4],
+        dz = rays[i + 5];
+      const dx_1 = rays[i + 9],
+        dy_1 = rays[i + 10],
+        dz_1 = rays[i + 11];
+      const dx_2 = rays[i + 15],
+        dy_2 = rays[i + 16],
+        dz_2 = rays[i + 17];
+      const dx_3 = rays[i + 21],
+        dy_3 = rays[i + 22],
+        dz_3 = rays[i + 23];
+      const r = spheres[j + 3];
+      const r_1 = spheres[j + 7];
+      const r_2 = spheres[j + 11];
+      const r_3 = spheres[j + 15];
+      const fx = rays[i] - spheres[j];
+      const fx_1 = rays[i + 6] - spheres[j + 4];
+      const fx_2 = rays[i + 12] - spheres[j + 8];
+      const fx_3 = rays[i + 18] - spheres[j + 12];
+      const fy = rays[i + 1] - spheres[j + 1];
+      const fy_1 = rays[i + 7] - spheres[j + 5];
+      const fy_2 = rays[i + 13] - spheres[j + 9];
+      const fy_3 = rays[i + 19] - spheres[j + 13];
+      const fz = rays[i + 2] - spheres[j + 2];
+      const fz_1 = rays[i + 8] - spheres[j + 6];
+      const fz_2 = rays[i + 14] - spheres[j + 10];
+      const fz_3 = rays[i + 20] - spheres[j + 14];
+      const A = dx * dx + dy * dy + dz * dz;
+      const A_1 = dx_1 * dx_1 + dy_1 * dy_1 + dz_1 * dz_1;
+      const A_2 = dx_2 * dx_2 + dy_2 * dy_2 + dz_2 * dz_2;
+      const A_3 = dx_3 * dx_3 + dy_3 * dy_3 + dz_3 * dz_3;
+      const B = 2 * (dx * fx + dy * fy + dz * fz);
+      const B_1 = 2 * (dx_1 * fx_1 + dy_1 * fy_1 + dz_1 * fz_1);
+      const B_2 = 2 * (dx_2 * fx_2 + dy_2 * fy_2 + dz_2 * fz_2);
+      const B_3 = 2 * (dx_3 * fx_3 + dy_3 * fy_3 + dz_3 * fz_3);
+      const C = fx * fx + fy * fy + fz * fz - r * r;
+      const C_1 = fx_1 * fx_1 + fy_1 * fy_1 + fz_1 * fz_1 - r_1 * r_1;
+      const C_2 = fx_2 * fx_2 + fy_2 * fy_2 + fz_2 * fz_2 - r_2 * r_2;
+      const C_3 = fx_3 * fx_3 + fy_3 * fy_3 + fz_3 * fz_3 - r_3 * r_3;
+      const disc = B * B - 4 * A * C;
+      const disc_1 = B_1 * B_1 - 4 * A_1 * C_1;
+      const disc_2 = B_2 * B_2 - 4 * A_2 * C_2;
+      const disc_3 = B_3 * B_3 - 4 * A_3 * C_3;
+      // disc < 0 (or NaN): no real root; √ gives NaN and every test below fails.
+      const sq = Math.sqrt(disc);
+      const sq_1 = Math.sqrt(disc_1);
+      const sq_2 = Math.sqrt(disc_2);
+      const sq_3 = Math.sqrt(disc_3);
+      // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
+      // One division, 1/(2A), shared by both roots (each root then has two
+      // roundings where (−B ∓ √disc)/(2A) has one; the bound counts them).
+      const inv2A = 0.5 / A;
+      const inv2A_1 = 0.5 / A_1;
+      const inv2A_2 = 0.5 / A_2;
+      const inv2A_3 = 0.5 / A_3;
+      const t0 = (-B - sq) * inv2A;
+      const t0_1 = (-B_1 - sq_1) * inv2A_1;
+      const t0_2 = (-B_2 - sq_2) * inv2A_2;
+      const t0_3 = (-B_3 - sq_3) * inv2A_3;
+      const t1 = (-B + sq) * inv2A;
+      const t1_1 = (-B_1 + sq_1) * inv2A_1;
+      const t1_2 = (-B_2 + sq_2) * inv2A_2;
+      const t1_3 = (-B_3 + sq_3) * inv2A_3;
+      // The nearest root ≥ tMin: t0, unless it lies below tMin (the origin
+      // inside, or the sphere behind: rare, so this branch predicts well); a
+      // NaN t0 stays, and misses.
+      const t = t0 < lo ? t1 : t0;
+      const t_1 = t0_1 < lo ? t1_1 : t0_1;
+      const t_2 = t0_2 < lo ? t1_2 : t0_2;
+      const t_3 = t0_3 < lo ? t1_3 : t0_3;
+      const hit = +(t >= lo) & +(t <= hi) & +(r > 0);
+      const hit_1 = +(t_1 >= lo) & +(t_1 <= hi) & +(r_1 > 0);
+      const hit_2 = +(t_2 >= lo) & +(t_2 <= hi) & +(r_2 > 0);
+      const hit_3 = +(t_3 >= lo) & +(t_3 <= hi) & +(r_3 > 0);
+      if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
+      if (s !== undefined) fillSphere(s, A_1, B_1, C_1, disc_1, NaN, t0_1, t1_1);
+      if (s !== undefined) fillSphere(s, A_2, B_2, C_2, disc_2, NaN, t0_2, t1_2);
+      if (s !== undefined) fillSphere(s, A_3, B_3, C_3, disc_3, NaN, t0_3, t1_3);
+      // t for a hit, +Infinity (sel[0]) for a miss, without a branch.
+      out[k] = ((sel[1] = t), sel[hit]);
+      out[k + 1] = ((sel[1] = t_1), sel[hit_1]);
+      out[k + 2] = ((sel[1] = t_2), sel[hit_2]);
+      out[k + 3] = ((sel[1] = t_3), sel[hit_3]);
+      hits += hit;
+      hits += hit_1;
+      hits += hit_2;
+      hits += hit_3;
+    }
+    for (; k < n; k++, i += 6, j += 4) {
+      const dx = rays[i + 3],
+        dy = rays[i + 4],
+        dz = rays[i + 5];
+      const r = spheres[j + 3];
+      const fx = rays[i] - spheres[j];
+      const fy = rays[i + 1] - spheres[j + 1];
+      const fz = rays[i + 2] - spheres[j + 2];
+      const A = dx * dx + dy * dy + dz * dz;
+      const B = 2 * (dx * fx + dy * fy + dz * fz);
+      const C = fx * fx + fy * fy + fz * fz - r * r;
+      const disc = B * B - 4 * A * C;
+      // disc < 0 (or NaN): no real root; √ gives NaN and every test below fails.
+      const sq = Math.sqrt(disc);
+      // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
+      // One division, 1/(2A), shared by both roots (each root then has two
+      // roundings where (−B ∓ √disc)/(2A) has one; the bound counts them).
+      const inv2A = 0.5 / A;
+      const t0 = (-B - sq) * inv2A;
+      const t1 = (-B + sq) * inv2A;
+      // The nearest root ≥ tMin: t0, unless it lies below tMin (the origin
+      // inside, or the sphere behind: rare, so this branch predicts well); a
+      // NaN t0 stays, and misses.
+      const t = t0 < lo ? t1 : t0;
+      const hit = +(t >= lo) & +(t <= hi) & +(r > 0);
+      if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
+      // t for a hit, +Infinity (sel[0]) for a miss, without a branch.
+      out[k] = ((sel[1] = t), sel[hit]);
+      hits += hit;
+    }
   }
   return hits;
 };
@@ -140,72 +266,255 @@ export const sphereTextbook: SphereKernel = function (rays, spheres, out, n, tMi
  * within 128 ulps with the origin inside; exact verdicts but up to 2048 ulps
  * with the origin just outside a huge sphere (C cancels), and on grazing rays
  * (t's conditioning).
+ *
+ * Speed: two passes over blocks of BLOCK rays. Pass 1, without a branch or a
+ * division, rules out the rays whose line clearly passes outside; pass 2 runs
+ * stable's arithmetic on the rest only, where the branches predict well. The
+ * filter never rules out a ray pass 2 would hit, so t is pass 2's bit for bit
+ * (tests/math/batch.test.ts holds the batch to the trace, which has no
+ * filter, on grazing rays at every scale; a slack 16× smaller than the one
+ * below fails it). Why, with u the unit roundoff (2⁻⁵³; float32 the same
+ * with 2⁻²⁴): take f, A, h as computed and l* = f − (h/A)d exactly. Pass 2
+ * misses when fl(R − |l|) < 0, i.e. when its |l| > R, which holds once
+ * |l_vec| > R(1 + 2.7u) (the roundings of the squares, their sum and √);
+ * and |l_vec| ≥ |l*|(1 − u) − 2.02u|f| (those of kk = h/A and of each
+ * f − kk·d). So it misses once |l*|² − R² > 15.8u|f|² (where a line can pass
+ * outside at all, R ≤ |l*| ≤ |f|). A(|l*|² − R²) is −(h² − A(|f|² − R²)),
+ * and the filter's D = h² − A(ff − rr) is within 13.4u·A|f|² + u|D| of it
+ * (h²: twice h's error, ≤ 3u|d||f| with |h| ≤ |d||f|; ff, rr, the difference
+ * and the products one rounding each). So D < −64u·A·ff rules a ray out only
+ * when pass 2 misses it. The floors (TINY = 2⁻⁹⁰⁰ times A and alone, and
+ * A > 2⁻⁵⁰⁰) keep |l|², A(R − |l|) and the discriminant of a ruled-out ray
+ * clear of underflow; an overflow makes A·ff infinite, the bound with it,
+ * and the ray a survivor. float32 (2⁻¹⁸, 2⁻⁶⁰, 2⁻⁴⁰) computes the filter in
+ * float32 as it does pass 2, for its own range (2⁻¹²⁶ to 2¹²⁸).
  */
 export const sphereStable: SphereKernel = function (rays, spheres, out, n, tMin, tMax, s) {
+  const lo = tMin,
+    hi = tMax,
+    sel = PICK,
+    surv = SURVIVORS;
   let hits = 0;
-  for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
-    const dx = rays[i + 3],
-      dy = rays[i + 4],
-      dz = rays[i + 5];
-    const r = spheres[j + 3];
-    const fx = rays[i] - spheres[j];
-    const fy = rays[i + 1] - spheres[j + 1];
-    const fz = rays[i + 2] - spheres[j + 2];
-    const A = dx * dx + dy * dy + dz * dz;
-    const h = dx * fx + dy * fy + dz * fz;
-    const C = fx * fx + fy * fy + fz * fz - r * r;
-    const kk = h / A;
-    const lx = fx - kk * dx;
-    const ly = fy - kk * dy;
-    const lz = fz - kk * dz;
-    const l2 = lx * lx + ly * ly + lz * lz;
-    // Without steps to fill, a line that clearly passes outside stops before
-    // the square roots: l2 > (1 + 2⁻²³)·fl(R²) gives fl(√l2) > R despite the
-    // three roundings involved (each at most 2⁻⁵³), so the full path would
-    // miss too; the verdict is the same, only sooner.
-    // (float64 only: float32's roundings are 2⁻²⁴, and it computes every step.)
-    if (l2 > 1.00000011920928955 * (r * r) && s === undefined) {
-      out[k] = Infinity;
-      continue;
+  for (let b = 0; b < n; b += BLOCK) {
+    const end = Math.min(n, (b + BLOCK) | 0);
+    let m = 0;
+    // Pass 1 records the rays the filter cannot rule out (see the comment
+    // above); the rest miss. A trace computes every step.
+    if (s !== undefined) {
+      for (let k = b; k < end; k++) surv[m++] = k;
+    } else {
+      // float32's own constants: its roundings are 2⁻²⁴ and it under- and
+      // overflows sooner (see the comment above).
+      const slackF = SLACK_F,
+        tiny = TINY,
+        tinyA = TINY_A;
+      for (let k = b, i = 6 * b, j = 4 * b; k < end; k++, i += 6, j += 4) {
+        const dx = rays[i + 3],
+          dy = rays[i + 4],
+          dz = rays[i + 5];
+        const r = spheres[j + 3];
+        const fx = rays[i] - spheres[j];
+        const fy = rays[i + 1] - spheres[j + 1];
+        const fz = rays[i + 2] - spheres[j + 2];
+        const A = dx * dx + dy * dy + dz * dz;
+        const h = dx * fx + dy * fy + dz * fz;
+        const ff = fx * fx + fy * fy + fz * fz;
+        const rr = r * r;
+        // h² − A(|f|² − R²) = A(R² − |l|²), the reduced discriminant as
+        // textbook forms it, against its error bound.
+        const D = h * h - A * (ff - rr);
+        const outside = +(D < -(A * ff * slackF + A * tiny + tiny)) & +(A > tinyA);
+        out[k] = Infinity;
+        {
+          // One statement (a block), so an unrolled copy does not split it: m is shared.
+          surv[m] = k;
+          m += outside ^ 1;
+        }
+      }
     }
-    const l = Math.sqrt(l2);
-    // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form.
-    const discQ = A * (r - l) * (r + l);
-    let t = Infinity;
-    let t0 = NaN,
-      t1 = NaN;
-    // |l| > R (or NaN): the line passes outside the sphere. (A branch here,
-    // unlike textbook's branch-free choice: with two square roots and three
-    // divisions on the hit path, skipping them on a miss wins; measured.)
-    if (discQ >= 0) {
-      // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
-      // never cancels; the roots are q/A and C/q (their product is C/A).
-      const sq = Math.sqrt(discQ);
-      const q = h >= 0 ? -(h + sq) : sq - h;
-      if (q === 0) {
+    // Pass 2: stable's arithmetic on the survivors (the trace's path).
+    {
+      let q = 0;
+      // 4 at a time (unrolled by build/gen-kernels.ts), then the rest
+      for (; q + 3 < m; q += 4) {
+        const k = surv[q];
+        const k_1 = surv[q + 1];
+        const k_2 = surv[q + 2];
+        const k_3 = surv[q + 3];
+        const i = (6 * k) | 0,
+          j = (4 * k) | 0;
+        const i_1 = (6 * k_1) | 0,
+          j_1 = (4 * k_1) | 0;
+        const i_2 = (6 * k_2) | 0,
+          j_2 = (4 * k_2) | 0;
+        const i_3 = (6 * k_3) | 0,
+          j_3 = (4 * k_3) | 0;
+        const dx = rays[i + 3],
+          dy = rays[i + 4],
+          dz = rays[i + 5];
+        const dx_1 = rays[i_1 + 3],
+          dy_1 = rays[i_1 + 4],
+          dz_1 = rays[i_1 + 5];
+        const dx_2 = rays[i_2 + 3],
+          dy_2 = rays[i_2 + 4],
+          dz_2 = rays[i_2 + 5];
+        const dx_3 = rays[i_3 + 3],
+          dy_3 = rays[i_3 + 4],
+          dz_3 = rays[i_3 + 5];
+        const r = spheres[j + 3];
+        const r_1 = spheres[j_1 + 3];
+        const r_2 = spheres[j_2 + 3];
+        const r_3 = spheres[j_3 + 3];
+        const fx = rays[i] - spheres[j];
+        const fx_1 = rays[i_1] - spheres[j_1];
+        const fx_2 = rays[i_2] - spheres[j_2];
+        const fx_3 = rays[i_3] - spheres[j_3];
+        const fy = rays[i + 1] - spheres[j + 1];
+        const fy_1 = rays[i_1 + 1] - spheres[j_1 + 1];
+        const fy_2 = rays[i_2 + 1] - spheres[j_2 + 1];
+        const fy_3 = rays[i_3 + 1] - spheres[j_3 + 1];
+        const fz = rays[i + 2] - spheres[j + 2];
+        const fz_1 = rays[i_1 + 2] - spheres[j_1 + 2];
+        const fz_2 = rays[i_2 + 2] - spheres[j_2 + 2];
+        const fz_3 = rays[i_3 + 2] - spheres[j_3 + 2];
+        const A = dx * dx + dy * dy + dz * dz;
+        const A_1 = dx_1 * dx_1 + dy_1 * dy_1 + dz_1 * dz_1;
+        const A_2 = dx_2 * dx_2 + dy_2 * dy_2 + dz_2 * dz_2;
+        const A_3 = dx_3 * dx_3 + dy_3 * dy_3 + dz_3 * dz_3;
+        const h = dx * fx + dy * fy + dz * fz;
+        const h_1 = dx_1 * fx_1 + dy_1 * fy_1 + dz_1 * fz_1;
+        const h_2 = dx_2 * fx_2 + dy_2 * fy_2 + dz_2 * fz_2;
+        const h_3 = dx_3 * fx_3 + dy_3 * fy_3 + dz_3 * fz_3;
+        const C = fx * fx + fy * fy + fz * fz - r * r;
+        const C_1 = fx_1 * fx_1 + fy_1 * fy_1 + fz_1 * fz_1 - r_1 * r_1;
+        const C_2 = fx_2 * fx_2 + fy_2 * fy_2 + fz_2 * fz_2 - r_2 * r_2;
+        const C_3 = fx_3 * fx_3 + fy_3 * fy_3 + fz_3 * fz_3 - r_3 * r_3;
+        const kk = h / A;
+        const kk_1 = h_1 / A_1;
+        const kk_2 = h_2 / A_2;
+        const kk_3 = h_3 / A_3;
+        const lx = fx - kk * dx;
+        const lx_1 = fx_1 - kk_1 * dx_1;
+        const lx_2 = fx_2 - kk_2 * dx_2;
+        const lx_3 = fx_3 - kk_3 * dx_3;
+        const ly = fy - kk * dy;
+        const ly_1 = fy_1 - kk_1 * dy_1;
+        const ly_2 = fy_2 - kk_2 * dy_2;
+        const ly_3 = fy_3 - kk_3 * dy_3;
+        const lz = fz - kk * dz;
+        const lz_1 = fz_1 - kk_1 * dz_1;
+        const lz_2 = fz_2 - kk_2 * dz_2;
+        const lz_3 = fz_3 - kk_3 * dz_3;
+        const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+        const l_1 = Math.sqrt(lx_1 * lx_1 + ly_1 * ly_1 + lz_1 * lz_1);
+        const l_2 = Math.sqrt(lx_2 * lx_2 + ly_2 * ly_2 + lz_2 * lz_2);
+        const l_3 = Math.sqrt(lx_3 * lx_3 + ly_3 * ly_3 + lz_3 * lz_3);
+        // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form;
+        // negative or NaN: the line passes outside, and every root below is NaN.
+        const discQ = A * (r - l) * (r + l);
+        const discQ_1 = A_1 * (r_1 - l_1) * (r_1 + l_1);
+        const discQ_2 = A_2 * (r_2 - l_2) * (r_2 + l_2);
+        const discQ_3 = A_3 * (r_3 - l_3) * (r_3 + l_3);
+        const sq = Math.sqrt(discQ);
+        const sq_1 = Math.sqrt(discQ_1);
+        const sq_2 = Math.sqrt(discQ_2);
+        const sq_3 = Math.sqrt(discQ_3);
+        // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
+        // never cancels; the roots are q/A and C/q (their product is C/A). The
+        // sign of h is the same for nearly every hit (the sphere ahead), so this
+        // branch predicts well.
+        const qq = h >= 0 ? -(h + sq) : sq - h;
+        const qq_1 = h_1 >= 0 ? -(h_1 + sq_1) : sq_1 - h_1;
+        const qq_2 = h_2 >= 0 ? -(h_2 + sq_2) : sq_2 - h_2;
+        const qq_3 = h_3 >= 0 ? -(h_3 + sq_3) : sq_3 - h_3;
         // q = 0 only when h = 0 and the discriminant is 0: the origin is on the
         // sphere and the ray is tangent there, a double root at t = −h/A = 0.
-        t0 = t1 = 0;
-      } else {
-        // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0 in IEEE
-        // arithmetic, so a root at the origin reads 0 as in the other methods.
-        const ta = C / q + 0;
-        const tb = q / A;
-        t0 = ta < tb ? ta : tb;
-        t1 = ta < tb ? tb : ta;
+        // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0, so a
+        // root at the origin reads 0 as in the other methods.
+        const ta = qq === 0 ? 0 : C / qq + 0;
+        const ta_1 = qq_1 === 0 ? 0 : C_1 / qq_1 + 0;
+        const ta_2 = qq_2 === 0 ? 0 : C_2 / qq_2 + 0;
+        const ta_3 = qq_3 === 0 ? 0 : C_3 / qq_3 + 0;
+        const tb = qq === 0 ? 0 : qq / A;
+        const tb_1 = qq_1 === 0 ? 0 : qq_1 / A_1;
+        const tb_2 = qq_2 === 0 ? 0 : qq_2 / A_2;
+        const tb_3 = qq_3 === 0 ? 0 : qq_3 / A_3;
+        const t0 = ta < tb ? ta : tb;
+        const t0_1 = ta_1 < tb_1 ? ta_1 : tb_1;
+        const t0_2 = ta_2 < tb_2 ? ta_2 : tb_2;
+        const t0_3 = ta_3 < tb_3 ? ta_3 : tb_3;
+        const t1 = ta < tb ? tb : ta;
+        const t1_1 = ta_1 < tb_1 ? tb_1 : ta_1;
+        const t1_2 = ta_2 < tb_2 ? tb_2 : ta_2;
+        const t1_3 = ta_3 < tb_3 ? tb_3 : ta_3;
+        // The nearest root in [tMin, tMax], as textbook picks it.
+        const t = t0 < lo ? t1 : t0;
+        const t_1 = t0_1 < lo ? t1_1 : t0_1;
+        const t_2 = t0_2 < lo ? t1_2 : t0_2;
+        const t_3 = t0_3 < lo ? t1_3 : t0_3;
+        const hit = +(t >= lo) & +(t <= hi) & +(r > 0);
+        const hit_1 = +(t_1 >= lo) & +(t_1 <= hi) & +(r_1 > 0);
+        const hit_2 = +(t_2 >= lo) & +(t_2 <= hi) & +(r_2 > 0);
+        const hit_3 = +(t_3 >= lo) & +(t_3 <= hi) & +(r_3 > 0);
+        // B = 2h and the discriminant 4·discQ: ×2 and ×4 are exact.
+        if (s !== undefined) fillSphere(s, A, 2 * h, C, 4 * discQ, l, t0, t1);
+        if (s !== undefined) fillSphere(s, A_1, 2 * h_1, C_1, 4 * discQ_1, l_1, t0_1, t1_1);
+        if (s !== undefined) fillSphere(s, A_2, 2 * h_2, C_2, 4 * discQ_2, l_2, t0_2, t1_2);
+        if (s !== undefined) fillSphere(s, A_3, 2 * h_3, C_3, 4 * discQ_3, l_3, t0_3, t1_3);
+        out[k] = ((sel[1] = t), sel[hit]);
+        out[k_1] = ((sel[1] = t_1), sel[hit_1]);
+        out[k_2] = ((sel[1] = t_2), sel[hit_2]);
+        out[k_3] = ((sel[1] = t_3), sel[hit_3]);
+        hits += hit;
+        hits += hit_1;
+        hits += hit_2;
+        hits += hit_3;
       }
-      if (t0 >= tMin && t0 <= tMax) t = t0;
-      else if (t1 >= tMin && t1 <= tMax) t = t1;
+      for (; q < m; q++) {
+        const k = surv[q];
+        const i = (6 * k) | 0,
+          j = (4 * k) | 0;
+        const dx = rays[i + 3],
+          dy = rays[i + 4],
+          dz = rays[i + 5];
+        const r = spheres[j + 3];
+        const fx = rays[i] - spheres[j];
+        const fy = rays[i + 1] - spheres[j + 1];
+        const fz = rays[i + 2] - spheres[j + 2];
+        const A = dx * dx + dy * dy + dz * dz;
+        const h = dx * fx + dy * fy + dz * fz;
+        const C = fx * fx + fy * fy + fz * fz - r * r;
+        const kk = h / A;
+        const lx = fx - kk * dx;
+        const ly = fy - kk * dy;
+        const lz = fz - kk * dz;
+        const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+        // Reduced discriminant h² − AC = (B² − 4AC)/4, from the factored form;
+        // negative or NaN: the line passes outside, and every root below is NaN.
+        const discQ = A * (r - l) * (r + l);
+        const sq = Math.sqrt(discQ);
+        // q = −(h + sign(h)·√(h² − AC)) adds two numbers of the same sign, so it
+        // never cancels; the roots are q/A and C/q (their product is C/A). The
+        // sign of h is the same for nearly every hit (the sphere ahead), so this
+        // branch predicts well.
+        const qq = h >= 0 ? -(h + sq) : sq - h;
+        // q = 0 only when h = 0 and the discriminant is 0: the origin is on the
+        // sphere and the ray is tangent there, a double root at t = −h/A = 0.
+        // C = 0 (origin on the surface) with q < 0 gives −0; −0 + 0 = +0, so a
+        // root at the origin reads 0 as in the other methods.
+        const ta = qq === 0 ? 0 : C / qq + 0;
+        const tb = qq === 0 ? 0 : qq / A;
+        const t0 = ta < tb ? ta : tb;
+        const t1 = ta < tb ? tb : ta;
+        // The nearest root in [tMin, tMax], as textbook picks it.
+        const t = t0 < lo ? t1 : t0;
+        const hit = +(t >= lo) & +(t <= hi) & +(r > 0);
+        // B = 2h and the discriminant 4·discQ: ×2 and ×4 are exact.
+        if (s !== undefined) fillSphere(s, A, 2 * h, C, 4 * discQ, l, t0, t1);
+        out[k] = ((sel[1] = t), sel[hit]);
+        hits += hit;
+      }
     }
-    // B = 2h and the discriminant 4·discQ: ×2 and ×4 are exact.
-    if (s !== undefined) fillSphere(s, A, 2 * h, C, 4 * discQ, l, t0, t1);
-    if (
-      t !== Infinity &&
-      validBits(rays[i], rays[i + 1], rays[i + 2], spheres[j], spheres[j + 1], spheres[j + 2], r, A) === 1
-    )
-      hits++;
-    else t = Infinity;
-    out[k] = t;
   }
   return hits;
 };

@@ -123,6 +123,15 @@ export function createTriangleTrace(): TriangleTrace {
 
 const range = [0, 0];
 
+/** What every trace clears before a method fills it: the point, the normal, why not, the tier. */
+function resetCommon<T extends SphereTrace | TriangleTrace>(out: T): T {
+  out.point.x = out.point.y = out.point.z = NaN;
+  out.normal.x = out.normal.y = out.normal.z = NaN;
+  out.invalid = undefined;
+  out.decidedBy = undefined;
+  return out;
+}
+
 function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precision) {
   out.method = method;
   out.precision = precision;
@@ -130,11 +139,7 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
   out.hit = false;
   out.root = -1;
   out.originInside = false;
-  out.point.x = out.point.y = out.point.z = NaN;
-  out.normal.x = out.normal.y = out.normal.z = NaN;
-  out.invalid = undefined;
-  out.decidedBy = undefined;
-  return out;
+  return resetCommon(out);
 }
 
 /**
@@ -197,11 +202,7 @@ function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Pr
   out.t = out.beta = out.gamma = out.alpha = out.tPlane = out.det = NaN;
   out.a = out.b = out.c = out.d = out.e = out.f = out.g = out.h = out.i = out.j = out.k = out.l = out.M = NaN;
   out.hit = out.frontFace = out.culled = false;
-  out.point.x = out.point.y = out.point.z = NaN;
-  out.normal.x = out.normal.y = out.normal.z = NaN;
-  out.invalid = undefined;
-  out.decidedBy = undefined;
-  return out;
+  return resetCommon(out);
 }
 
 /**

@@ -5,44 +5,38 @@
 // Ray–triangle methods: the one source of their arithmetic, for float64 and
 // float32 (build/gen-kernels.ts writes triangle.ts and triangle32.ts from
 // it). Each runs over packed arrays — rays (ox, oy, oz, dx, dy, dz per ray)
-// and triangles (ax, ay, az, bx, …, cz) — testing ray k
-// against triangle k for k < n, writes t where the ray meets the closed
-// triangle inside [tMin, tMax], or +Infinity, to out[k], and returns the
-// number of hits. traceTriangle calls the same function with n = 1 and a steps
-// object; the kernels pass none. d need not be unit length; a ray through an
-// edge or vertex hits. Every method computes all its quantities before it
-// decides, so on a miss the page can show which condition failed. Callers
-// pass tMax ≤ Number.MAX_VALUE; bad input is checked on hits only, with the
-// trace's own test.
+// and triangles (ax, ay, az, bx, …, cz) — testing ray k against triangle k
+// for k < n, writes t where the ray meets the closed triangle inside
+// [tMin, tMax], or +Infinity, to out[k], and returns the number of hits.
+// traceTriangle calls the same function with n = 1 and a steps object; the
+// kernels pass none. d need not be unit length; a ray through an edge or
+// vertex hits. Every method computes all its quantities before it decides,
+// so on a miss the page can show which condition failed. Callers pass
+// tMax ≤ Number.MAX_VALUE.
+//
+// Bad input is a miss. Each kernel checks what NaN and ±∞ do not already
+// make one: that (b − a) × (c − a), formed as validate.ts forms it, is not
+// the zero vector (a degenerate triangle whose determinant rounds to nonzero
+// would otherwise be hit). Every other bad input makes β, γ or t NaN or
+// infinite, which no closed-triangle test passes: an infinite vertex makes
+// the determinant infinite (its reciprocal 0) and the other cross products
+// infinite, so some ∞·0 is NaN; a NaN anywhere propagates; a zero d makes the
+// determinant 0 (in watertight the shear NaN); a NaN or ±∞ in e or d makes
+// the s-vector or the determinant's terms infinite alike — except an
+// infinite d in watertight, whose shear flattens it to a finite picture, so
+// it checks Sz ≠ 0 too. tests/math/invalid.test.ts tries every input
+// position with NaN and ±∞, degenerate triangles and random spoilt inputs.
+// The trace says why with validate.ts's test before it calls the kernel.
+//
+// Written for V8, as sphere.ts's kernels are: inputs from outside the loop
+// read once and the output picked without a branch (unrolling did not help
+// here: measured, the loops hold too many values for the registers).
 
-import { bit } from './bits';
 import type { TriangleKernel } from './registry';
 import type { TriangleSteps } from './types';
-import { OK, triangleInputCode } from './validate';
 
-/** A hit survives only valid input (the trace's `invalid` is a miss). */
-function valid(x: Float64Array, i: number, p: Float64Array, j: number): boolean {
-  return (
-    triangleInputCode(
-      x[i],
-      x[i + 1],
-      x[i + 2],
-      x[i + 3],
-      x[i + 4],
-      x[i + 5],
-      p[j],
-      p[j + 1],
-      p[j + 2],
-      p[j + 3],
-      p[j + 4],
-      p[j + 5],
-      p[j + 6],
-      p[j + 7],
-      p[j + 8],
-      true,
-    ) === OK
-  );
-}
+/** Two slots to pick a kernel's output from without a branch: [+Infinity, t] indexed by hit (0 or 1). */
+const PICK = new Float64Array([Infinity, 0]);
 
 /** Writes the quantities every method shares and clears Shirley's entries. */
 export function fillCommon(
@@ -120,6 +114,9 @@ export function fillCramer(
  * rays and slivers are the precision issue's hard cases.
  */
 export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
+  const lo = tMin,
+    hi = tMax,
+    sel = PICK;
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
     // Shirley's entries: a..c = a − b, d..f = a − c, g..i = d, j..l = a − e.
@@ -153,19 +150,21 @@ export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin
     const gamma = (i * akjb + h * jcal + g * blkc) * invM;
     const t = -(f * akjb + e * jcal + d * blkc) * invM;
     const culled = cull && M > 0;
+    // (b − a) × (c − a) from the entries (a..f are −(b − a) and −(c − a):
+    // the same products, bit for bit, as validate.ts's).
+    const nx = b * f - c * e,
+      ny = c * d - a * f,
+      nz = a * e - b * d;
+    const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
     if (s !== undefined) {
       fillCommon(s, beta, gamma, 1 - beta - gamma, t, M, M < 0, culled);
       fillCramer(s, a, b, c, d, e, f, g, h, i, j, k, l, M);
     }
     // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
-    const inside =
-      bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(beta + gamma <= 1) & bit(t >= tMin) & bit(t <= tMax);
-    let tk = Infinity;
-    if (inside === 1 && valid(rays, ri, tris, pj)) {
-      tk = t + 0; // +0, never −0
-      hits++;
-    }
-    out[m] = tk;
+    const hit = +!culled & +(beta >= 0) & +(gamma >= 0) & +(beta + gamma <= 1) & +(t >= lo) & +(t <= hi) & valid;
+    // t (+0, never −0) for a hit, +Infinity (sel[0]) for a miss, without a branch.
+    out[m] = ((sel[1] = t + 0), sel[hit]);
+    hits += hit;
   }
   return hits;
 };
@@ -179,37 +178,31 @@ export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin
  * Bound: as for cramer (β, γ 48.5·2⁻⁵³ and tPlane 10 ulps measured).
  */
 export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
+  const lo = tMin,
+    hi = tMax,
+    sel = PICK;
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
-    const ox = rays[ri],
-      oy = rays[ri + 1],
-      oz = rays[ri + 2];
-    const dx = rays[ri + 3],
-      dy = rays[ri + 4],
-      dz = rays[ri + 5];
     const ax = tris[pj],
       ay = tris[pj + 1],
       az = tris[pj + 2];
-    const bx = tris[pj + 3],
-      by = tris[pj + 4],
-      bz = tris[pj + 5];
-    const cx = tris[pj + 6],
-      cy = tris[pj + 7],
-      cz = tris[pj + 8];
-    const e1x = bx - ax,
-      e1y = by - ay,
-      e1z = bz - az;
-    const e2x = cx - ax,
-      e2y = cy - ay,
-      e2z = cz - az;
+    const e1x = tris[pj + 3] - ax,
+      e1y = tris[pj + 4] - ay,
+      e1z = tris[pj + 5] - az;
+    const e2x = tris[pj + 6] - ax,
+      e2y = tris[pj + 7] - ay,
+      e2z = tris[pj + 8] - az;
+    const dx = rays[ri + 3],
+      dy = rays[ri + 4],
+      dz = rays[ri + 5];
     // P = d × e2
     const px = dy * e2z - dz * e2y;
     const py = dz * e2x - dx * e2z;
     const pz = dx * e2y - dy * e2x;
     const det = e1x * px + e1y * py + e1z * pz;
-    const sx = ox - ax,
-      sy = oy - ay,
-      sz = oz - az;
+    const sx = rays[ri] - ax,
+      sy = rays[ri + 1] - ay,
+      sz = rays[ri + 2] - az;
     // Q = s × e1
     const qx = sy * e1z - sz * e1y;
     const qy = sz * e1x - sx * e1z;
@@ -220,19 +213,19 @@ export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out,
     const gamma = (dx * qx + dy * qy + dz * qz) * inv;
     const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
     const culled = cull && det < 0;
+    // n = e1 × e2, validate.ts's degenerate test on the same differences (a NaN n: NaN input, a miss anyway).
+    const nx = e1y * e2z - e1z * e2y,
+      ny = e1z * e2x - e1x * e2z,
+      nz = e1x * e2y - e1y * e2x;
+    const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
     if (s !== undefined) {
       fillCommon(s, beta, gamma, 1 - beta - gamma, t, det, det > 0, culled);
       clearCramer(s);
     }
     // Closed triangle: β ≥ 0, γ ≥ 0, β + γ ≤ 1; NaN fails every test.
-    const inside =
-      bit(!culled) & bit(beta >= 0) & bit(gamma >= 0) & bit(beta + gamma <= 1) & bit(t >= tMin) & bit(t <= tMax);
-    let tk = Infinity;
-    if (inside === 1 && valid(rays, ri, tris, pj)) {
-      tk = t + 0; // +0, never −0
-      hits++;
-    }
-    out[m] = tk;
+    const hit = +!culled & +(beta >= 0) & +(gamma >= 0) & +(beta + gamma <= 1) & +(t >= lo) & +(t <= hi) & valid;
+    out[m] = ((sel[1] = t + 0), sel[hit]);
+    hits += hit;
   }
   return hits;
 };
@@ -256,28 +249,33 @@ export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out,
  * exact verdicts, t within 8 ulps. Slivers: measured, not bounded.
  */
 export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
+  const lo = tMin,
+    hi = tMax,
+    sel = PICK;
   let hits = 0;
   for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
     const dx = rays[ri + 3],
       dy = rays[ri + 4],
       dz = rays[ri + 5];
-    // kz: the dimension where |d| is largest, (kx, ky, kz) a cyclic
-    // permutation of (x, y, z); kx and ky swap when d_kz < 0 (or NaN), which
-    // mirrors the projection and keeps front faces at det > 0. The
-    // permutation is read as indices into the packed arrays (the paper and
-    // pbrt-v4 do the same).
+    // kz: the dimension where |d| is largest (the first on ties), (kx, ky,
+    // kz) a cyclic permutation of (x, y, z); kx and ky swap when d_kz < 0
+    // (or NaN), which mirrors the projection and keeps front faces at
+    // det > 0. Chosen without a branch (a ray's direction is random on the
+    // benchmark's scene) and read as indices into the packed arrays (the
+    // paper and pbrt-v4 index the same way).
     const adx = Math.abs(dx),
       ady = Math.abs(dy),
       adz = Math.abs(dz);
-    const kz = adx >= ady && adx >= adz ? 0 : ady >= adz ? 1 : 2;
+    const xMax = +(adx >= ady) & +(adx >= adz);
+    const yMax = (xMax ^ 1) & +(ady >= adz);
+    const kz = ((xMax ^ 1) * (2 - yMax)) | 0;
     const dkz = rays[ri + 3 + kz];
-    const flip = dkz >= 0 ? 0 : 1;
+    const flip = +(dkz >= 0) ^ 1;
     const kx = ((kz + 1 + flip) % 3) | 0,
       ky = ((kz + 2 - flip) % 3) | 0;
     // Shear so the ray becomes the +kz axis.
     const Sx = rays[ri + 3 + kx] / dkz;
     const Sy = rays[ri + 3 + ky] / dkz;
-    const Sz = 1 / dkz;
     // The vertices relative to the origin, permuted, then sheared.
     const ox = rays[ri + kx],
       oy = rays[ri + ky],
@@ -296,9 +294,11 @@ export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, 
     const V = Ax * Cy - Ay * Cx;
     const W = Bx * Ay - By * Ax;
     // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
-    const outside = (bit(U < 0) | bit(V < 0) | bit(W < 0)) & (bit(U > 0) | bit(V > 0) | bit(W > 0));
+    const outside = (+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0));
     // Without steps to fill, an outside ray stops here, before the division
     // (as in the paper); with steps the page needs det, t, α, β, γ anyway.
+    // (A branch, unlike cramer's branch-free verdict: skipping a division and
+    // the rest for most rays wins; measured.)
     if (outside === 1 && s === undefined) {
       out[m] = Infinity;
       continue;
@@ -306,22 +306,30 @@ export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, 
     const det = U + V + W;
     // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
     const inv = det === 0 ? NaN : 1 / det;
+    const Sz = 1 / dkz;
     const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
     const t = T * inv;
     const culled = cull && det < 0;
+    // (b − a) × (c − a) as validate.ts forms it, from the unpermuted input.
+    const e1x = tris[pj + 3] - tris[pj],
+      e1y = tris[pj + 4] - tris[pj + 1],
+      e1z = tris[pj + 5] - tris[pj + 2];
+    const e2x = tris[pj + 6] - tris[pj],
+      e2y = tris[pj + 7] - tris[pj + 1],
+      e2z = tris[pj + 8] - tris[pj + 2];
+    const nx = e1y * e2z - e1z * e2y,
+      ny = e1z * e2x - e1x * e2z,
+      nz = e1x * e2y - e1y * e2x;
+    const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
     if (s !== undefined) {
-      const beta = V * inv;
-      const gamma = W * inv;
-      fillCommon(s, beta, gamma, U * inv, t, det, det > 0, culled);
+      fillCommon(s, V * inv, W * inv, U * inv, t, det, det > 0, culled);
       clearCramer(s);
     }
-    const inside = (outside ^ 1) & bit(!culled) & bit(t >= tMin) & bit(t <= tMax);
-    let tk = Infinity;
-    if (inside === 1 && valid(rays, ri, tris, pj)) {
-      tk = t + 0; // +0, never −0
-      hits++;
-    }
-    out[m] = tk;
+    // Sz = 0 exactly when d_kz is ±∞ (1/x of a finite double is never 0):
+    // the shear would then flatten an infinite d into a finite picture.
+    const hit = (outside ^ 1) & +!culled & +(t >= lo) & +(t <= hi) & valid & +(Sz !== 0);
+    out[m] = ((sel[1] = t + 0), sel[hit]);
+    hits += hit;
   }
   return hits;
 };

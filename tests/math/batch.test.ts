@@ -11,6 +11,7 @@ import {
   type SphereBatchOptions,
   type TriangleBatchOptions,
 } from '../../src/math';
+import { prng } from '../../src/bench/scene';
 
 const coord = fc.double({ min: -8, max: 8, noNaN: true });
 const N = 400;
@@ -112,4 +113,60 @@ test('tMin / tMax are honoured by the kernels', () => {
   expect(out[0]).toBe(6);
   expect(intersectSpheres(rays, spheres, out, { tMax: 3 })).toBe(0);
   expect(out[0]).toBe(Infinity);
+});
+
+// stable's first pass rules out, without a division, rays whose line clearly
+// passes outside the sphere (sphere.ts): it must never rule out one the full
+// arithmetic hits. Grazing rays at |l|/R = 1 ± 10⁻ᵏ, spheres from tiny to huge
+// and far to near, |d| from 1e-30 to 1e30: the batch kernel (with the filter)
+// equals the trace (which computes every step, no filter), ray by ray.
+describe.each(['float64', 'float32'] as const)('stable %s: the filter never drops a hit', (precision) => {
+  test('grazing rays at every scale', () => {
+    const rnd = prng(31);
+    const N = 20000;
+    const rays = new Float64Array(6 * N),
+      spheres = new Float64Array(4 * N);
+    for (let q = 0; q < N; q++) {
+      // float64 also at extreme scales (radius and |d| from 1e-150 to 1e150)
+      const wide = precision === 'float64' && q % 4 === 0;
+      const R = wide ? 10 ** (-150 + 300 * rnd()) : 10 ** (-6 + 12 * rnd());
+      const dist = R * 10 ** (6 * rnd()); // distance from the centre along the line, in units of R
+      const k = 1 + Math.floor(16 * rnd());
+      const side = rnd() < 0.5 ? -1 : 1;
+      const off = R * (1 + side * 10 ** -k); // the line's distance from the centre
+      const c = [(rnd() - 0.5) * 100, (rnd() - 0.5) * 100, (rnd() - 0.5) * 100].map((x) => (wide ? x * R : x));
+      // an orthonormal pair from a random direction
+      const a = [rnd() - 0.5, rnd() - 0.5, rnd() - 0.5];
+      const al = Math.sqrt(a[0] ** 2 + a[1] ** 2 + a[2] ** 2);
+      const u = a.map((x) => x / al);
+      const p = Math.abs(u[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+      const w = [u[1] * p[2] - u[2] * p[1], u[2] * p[0] - u[0] * p[2], u[0] * p[1] - u[1] * p[0]];
+      const wl = Math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2);
+      const v = w.map((x) => x / wl);
+      const scale = wide ? 10 ** (-150 + 300 * rnd()) : 10 ** (-30 + 60 * rnd());
+      const e = [0, 1, 2].map((i) => c[i] + off * v[i] - dist * u[i]);
+      rays.set([...e, ...u.map((x) => x * scale)], 6 * q);
+      spheres.set([...c, R], 4 * q);
+    }
+    const out = new Float64Array(N);
+    const hits = intersectSpheres(rays, spheres, out, { method: 'stable', precision });
+    let count = 0,
+      differ = 0;
+    for (let q = 0; q < N; q++) {
+      const r = rays.subarray(6 * q, 6 * q + 6),
+        s = spheres.subarray(4 * q, 4 * q + 4);
+      const tr = traceSphere(
+        { origin: { x: r[0], y: r[1], z: r[2] }, direction: { x: r[3], y: r[4], z: r[5] } },
+        { center: { x: s[0], y: s[1], z: s[2] }, radius: s[3] },
+        { method: 'stable', precision },
+      );
+      if (tr.hit) count++;
+      if (!Object.is(out[q], tr.hit ? tr.t : Infinity)) differ++;
+    }
+    expect(differ).toBe(0);
+    expect(hits).toBe(count);
+    // grazing from both sides: a fair share hit, a fair share miss
+    expect(count).toBeGreaterThan(0.2 * N);
+    expect(count).toBeLessThan(0.8 * N);
+  });
 });

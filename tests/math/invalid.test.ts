@@ -9,11 +9,14 @@ import {
   intersectTriangles,
   methodsOf,
   precisionsOf,
+  REASONS,
   traceSphere,
   traceTriangle,
   type SphereBatchOptions,
   type TriangleBatchOptions,
 } from '../../src/math';
+import { prng } from '../../src/bench/scene';
+import { F64, mollerTrumboreRef, type V3 } from './reference';
 
 /** Every method × precision that exists, for traces. */
 const sphereVariants = methodsOf('sphere').flatMap((m) => precisionsOf('sphere', m).map((p) => [m, p] as const));
@@ -242,4 +245,113 @@ describe('batch kernels miss on every invalid input', () => {
       }
     },
   );
+});
+
+// Seeded random configurations that hit, each spoilt at 1 to 3 random input
+// positions with NaN, +∞ or −∞ (or the direction zeroed, or the triangle
+// made exactly degenerate): the kernels check only what NaN and ±∞ do not
+// already make a miss, so every such input must still miss.
+describe('batch kernels miss on randomly spoilt inputs', () => {
+  const rnd = prng(99);
+  const u = (a: number, b: number) => a + (b - a) * rnd();
+  const N = 4000;
+  const spoil = (x: number[], from: number) => {
+    const y = [...x];
+    const kind = rnd();
+    if (kind < 0.1) y[3] = y[4] = y[5] = 0;
+    else {
+      const count = 1 + Math.floor(3 * rnd());
+      for (let c = 0; c < count; c++) y[from + Math.floor(rnd() * (y.length - from))] = bad[Math.floor(3 * rnd())];
+    }
+    return y;
+  };
+  const sphereCases: number[][] = [],
+    triCases: number[][] = [];
+  for (let q = 0; q < N; q++) {
+    const c = [u(-5, 5), u(-5, 5), u(-5, 5)],
+      R = u(0.5, 3);
+    const e = [u(-20, 20), u(-20, 20), u(-20, 20)];
+    const d = c.map((ck, k) => (ck + u(-0.5, 0.5) * R - e[k]) * u(0.1, 3));
+    sphereCases.push(spoil([...e, ...d, ...c, R], 0));
+    const a = [u(-5, 5), u(-5, 5), u(-5, 5)];
+    const b = a.map((x) => x + u(-3, 3)),
+      cc = a.map((x) => x + u(-3, 3));
+    const beta = u(0.1, 0.4),
+      gamma = u(0.1, 0.4);
+    const p = [0, 1, 2].map((k) => a[k] + beta * (b[k] - a[k]) + gamma * (cc[k] - a[k]));
+    const o = [u(-20, 20), u(-20, 20), u(-20, 20)];
+    let x = [...o, ...p.map((pk, k) => pk - o[k]), ...a, ...b, ...cc];
+    if (rnd() < 0.3) {
+      // collinear: b − a = s·v and c − a = t·v with v, s, t tenths (not exact in binary), kept when
+      // validate.ts's cross product is exactly 0 and the ray aims at the segment: the determinant
+      // often rounds to nonzero, and without the degenerate test such a triangle is hit
+      const v = [0, 0, 0].map(() => Math.round(u(-8, 8)) / 10);
+      const s1 = Math.round(u(1, 9)) / 10,
+        s2 = -Math.round(u(1, 9)) / 10;
+      const b2 = a.map((ak, k) => ak + s1 * v[k]),
+        c2 = a.map((ak, k) => ak + s2 * v[k]);
+      const q2 = a.map((ak, k) => ak + 0.01 * (b2[k] - ak) + 0.01 * (c2[k] - ak));
+      x = [...o, ...q2.map((qk, k) => qk - o[k]), ...a, ...b2, ...c2];
+    } else x = spoil(x, 0);
+    triCases.push(x);
+  }
+  // The cases the trace calls invalid for this method and precision: the batch must miss on each.
+  test.each(batchCombinations('sphere').map((c) => [c.method, c.precision] as const))(
+    'spheres (%s, %s)',
+    (method, precision) => {
+      const opts = { method, precision } as SphereBatchOptions;
+      const bad = sphereCases.filter((x) => traceSphere(sphereFrom(x).ray, sphereFrom(x).sphere, opts).invalid);
+      expect(bad.length).toBeGreaterThan(0.8 * N);
+      const out = new Float64Array(bad.length);
+      intersectSpheres(
+        new Float64Array(bad.flatMap((x) => x.slice(0, 6))),
+        new Float64Array(bad.flatMap((x) => x.slice(6))),
+        out,
+        opts,
+      );
+      expect(bad.filter((_, q) => out[q] !== Infinity)).toEqual([]);
+    },
+  );
+  test.each(batchCombinations('triangle').map((c) => [c.method, c.precision] as const))(
+    'triangles (%s, %s)',
+    (method, precision) => {
+      const opts = { method, precision } as TriangleBatchOptions;
+      const bad = triCases.filter((x) => traceTriangle(triFrom(x).ray, triFrom(x).tri, opts).invalid);
+      expect(bad.length).toBeGreaterThan(0.6 * N);
+      const out = new Float64Array(bad.length);
+      intersectTriangles(
+        new Float64Array(bad.flatMap((x) => x.slice(0, 6))),
+        new Float64Array(bad.flatMap((x) => x.slice(6))),
+        out,
+        opts,
+      );
+      expect(bad.filter((_, q) => out[q] !== Infinity)).toEqual([]);
+    },
+  );
+  test('some degenerate cases would be hit without the degenerate test (the test has teeth)', () => {
+    const degenerate = triCases.filter(
+      (x) => traceTriangle(triFrom(x).ray, triFrom(x).tri, { method: 'moller-trumbore' }).invalid === REASONS[5],
+    );
+    expect(degenerate.length).toBeGreaterThan(100);
+    // the reference evaluator has no validity test: it hits some of them
+    const hitAnyway = degenerate.filter((x) => {
+      const [e, d, a, b, c] = [0, 3, 6, 9, 12].map((i) => x.slice(i, i + 3) as V3);
+      return !Number.isNaN(mollerTrumboreRef(F64, { e, d, a, b, c, tMin: 0, tMax: Number.MAX_VALUE, cull: false }).t);
+    });
+    expect(hitAnyway.length).toBeGreaterThan(2);
+  });
+  test('the unspoilt configurations hit (the test has teeth)', () => {
+    // the same generators without spoiling: nearly all hit
+    const r2 = prng(98);
+    let hitsS = 0;
+    for (let q = 0; q < 200; q++) {
+      const c = [0, 0, 0].map(() => -5 + 10 * r2()),
+        R = 0.5 + 2.5 * r2();
+      const e = [0, 0, 0].map(() => -20 + 40 * r2());
+      const d = c.map((ck, k) => ck + (r2() - 0.5) * R - e[k]);
+      const out = new Float64Array(1);
+      hitsS += intersectSpheres(new Float64Array([...e, ...d]), new Float64Array([...c, R]), out);
+    }
+    expect(hitsS).toBeGreaterThan(190);
+  });
 });
