@@ -1,6 +1,7 @@
 // What every data-quantity on the page must show for a state, computed in
 // node with the same math module the page uses.
 import {
+  hasPrecision,
   traceSphere,
   traceTriangle,
   ulpDistance,
@@ -16,14 +17,17 @@ export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>;
   const sph = { center: s.center, radius: s.radius };
   const tri = { a: s.a, b: s.b, c: s.c };
   const precision = (s.precision ?? 'float64') as Precision;
-  const ulp = precision === 'float32' ? ulpDistance32 : ulpDistance;
+  const ulpOf = (p: Precision) => (p === 'float32' ? ulpDistance32 : ulpDistance);
   const tMin = s.tMin ?? 0;
-  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod, precision, tMin });
+  // as main.ts does: a method without the chosen precision (robust, exact in float32) runs in float64
+  const sp = hasPrecision('sphere', s.sphereMethod, precision) ? precision : 'float64';
+  const tp = hasPrecision('triangle', s.triangleMethod, precision) ? precision : 'float64';
+  const st = traceSphere(ray, sph, { method: s.sphereMethod as SphereMethod, precision: sp, tMin });
   const sx = traceSphere(ray, sph, { method: 'exact', tMin });
   const cull = s.cullBackfaces;
   const tt = traceTriangle(ray, tri, {
     method: s.triangleMethod as TriangleMethod,
-    precision,
+    precision: tp,
     cullBackfaces: cull,
     tMin,
   });
@@ -40,12 +44,12 @@ export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>;
   vec(sphere, 'center', s.center);
   sphere.set('R', s.radius);
   for (const k of ['A', 'B', 'C', 'discriminant', 'perpDistance', 't0', 't1', 't'] as const) sphere.set(k, st[k]);
-  sphere.set('tErrorUlps', st.hit && sx.hit ? ulp(st.t, sx.t) : NaN);
+  sphere.set('tErrorUlps', st.hit && sx.hit ? ulpOf(sp)(st.t, sx.t) : NaN);
   vec(sphere, 'point', st.point);
   vec(sphere, 'normal', st.normal);
   const triangle = new Map<string, number>();
   for (const k of ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const) triangle.set(k, tc[k]);
   for (const k of ['beta', 'gamma', 'alpha', 'tPlane', 't'] as const) triangle.set(k, tt[k]);
-  triangle.set('tErrorUlps', tt.hit && tx.hit ? ulp(tt.t, tx.t) : NaN);
+  triangle.set('tErrorUlps', tt.hit && tx.hit ? ulpOf(tp)(tt.t, tx.t) : NaN);
   return { sphere, triangle };
 }

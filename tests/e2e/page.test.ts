@@ -269,10 +269,13 @@ describe('the page', () => {
     await page.waitForSelector('.speed-plot', { timeout: 120_000 });
     const rows = await page.$$eval('.speed-table tbody tr', (trs) => trs.map((tr) => tr.getAttribute('data-entry')));
     expect(rows).toContain('sphere three.js Ray');
+    expect(rows).toContain('sphere three.js Ray, reused (P2)');
+    expect(rows).toContain('triangle three.js Ray, reused (P2)');
     expect(rows).toContain('sphere robust float64');
     expect(rows).toContain('triangle watertight float32');
     expect(rows).toContain('triangle robust float64');
-    expect(rows.length).toBe(6 + 8);
+    // both three.js peers and every method × precision with a batch kernel
+    expect(rows.length).toBe(2 + 5 + (2 + 7));
     // robust: no wrong verdict on the sphere or the triangle hard cases, β and γ within 4 u
     const robust = await page.textContent('[data-entry="sphere robust float64"] td:nth-child(4)');
     expect(robust).toMatch(/^0 \//);

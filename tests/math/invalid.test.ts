@@ -183,6 +183,13 @@ const tri32 = [
     x: [0.25, 0.25, 2, 0, 0, -1, 0, 0, 0, 1e-25, 0, 0, 0, 1e-25, 0],
     why: /degenerate/,
   },
+  {
+    // (b − a) × (c − a) = (0, 0, 1e-46) underflows to 0 in float32 while |d| = 1e20 keeps the
+    // determinant normal: without float32's degenerate test the kernels would hit it at t = 0
+    name: 'degenerate once rounded, with a hit to lose',
+    x: [2.5e-24, 2.5e-24, 1, 0, 0, -1e20, 0, 0, 0, 1e-23, 0, 0, 0, 1e-23, 0],
+    why: /degenerate/,
+  },
 ];
 
 describe.each(sphereVariants.filter(([, p]) => p === 'float32'))('float32-only invalid input (%s)', (method) => {
