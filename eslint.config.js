@@ -97,19 +97,11 @@ export default tseslint.config(
   { files: ['src/math/**/*.ts'], rules: layer('math', []) },
   { files: ['src/state/**/*.ts'], rules: layer('state', ['math']) },
   { files: ['src/scene/**/*.ts'], rules: layer('scene', ['math', 'state'], { three: true }) },
+  // The bench times math's kernels against three.js; only its peers (src/bench/peers) touch three.js.
   {
     files: ['src/bench/**/*.ts'],
     ignores: ['src/bench/peers/**'],
-    // Until the kernels track moves the three.js peer to src/bench/peers, the
-    // bench reaches it at src/scene/threePeer.ts: that one file is let through.
-    // When it has moved, this block is layer('bench', ['math'], { packages: true }).
-    rules: rules([
-      {
-        regex: `${reaching(['state', 'panels', 'deck'])}|^(\\.\\./)+scene(/(?!threePeer$)|\\.ts$|$)`,
-        message: 'src/bench imports src/math (and src/bench/peers)',
-      },
-      THREE,
-    ]),
+    rules: layer('bench', ['math'], { packages: true }),
   },
   { files: ['src/bench/peers/**/*.ts'], rules: layer('bench', ['math'], { packages: true, three: true }) },
   { files: ['src/panels/**/*.ts'], rules: layer('panels', ['math', 'state', 'bench'], { packages: true }) },

@@ -1,40 +1,39 @@
 // npm run bench: the batch kernels against three.js's Ray on the same 64k
-// rays and primitives, interleaved in one process (speed), and every method ×
-// precision on the hard-case families against exact (error), three.js
-// included. Prints the table; writes bench-results/report.json, report.md and
-// report.svg (speed against error, log axes, Pareto front marked).
+// rays and primitives — two peers, P1 (three.js objects per test) and P2
+// (three.js used well: one reused Ray), each timed interleaved with each
+// kernel in a fresh process (speed) — and every method × precision on the
+// hard-case families against exact (error), three.js included. Prints the
+// table; writes bench-results/report.json, report.md and report.svg (speed
+// against error, log axes, Pareto front marked).
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import type { Precision } from '../math';
-import { makePeerData, peerSpheres, peerTriangles, THREE_REVISION } from '../scene/threePeer';
 import {
   buildEntries,
   kernel,
+  label,
+  PEERS,
+  peerContestant,
   ROBUST,
   ROBUST_BASE,
   ROBUST_ULPS,
   SPHERE_CONTENDERS,
   TRIANGLE_CONTENDERS,
   type Contender,
+  type PeerId,
 } from './entries';
-import { timePairs, type PairTiming } from './harness';
+import { median, timePairs, type PairTiming } from './harness';
+import { THREE_REVISION } from './peers/threePeer';
 import { markdown, svg } from './report';
 import { makeScene } from './scene';
 
+type Kind = 'sphere' | 'triangle';
 const n = Number(process.env.BENCH_N ?? 65536);
 const rounds = Number(process.env.BENCH_ROUNDS ?? 21);
-const scene = makeScene(n);
-const out = new Float64Array(n);
-const peer = makePeerData(scene.sphereRays, scene.spheres, new Float64Array(0));
-const peerT = makePeerData(scene.triangleRays, new Float64Array(0), scene.triangles);
 
-type M = Contender;
-const sphereMethods = SPHERE_CONTENDERS;
-const triangleMethods = TRIANGLE_CONTENDERS;
-
-// Each kernel is timed against three.js's Ray in a pair of its own, in a fresh
-// node process: what ran before changes the JIT's choices and the peer's cache
+// Each kernel is timed against a peer in a pair of its own, in a fresh node
+// process: what ran before changes the JIT's choices and the peer's cache
 // behaviour (measured: the same textbook kernel at 37 or 65 M tests/s, three.js's
 // sphere test at 34 or 49, depending on the company), so no pair inherits
 // another's state.
@@ -45,31 +44,31 @@ function inChild(args: string[]): PairTiming {
   return JSON.parse(r.stdout.trim().split('\n').pop()!) as PairTiming;
 }
 
-// In a child: one kernel against three.js's Ray (--pair kind method precision
-// [maxUlps]), or robust against the method it refines (--base kind [maxUlps]);
-// print the timing.
-const three = (kind: string) =>
-  kind === 'sphere'
-    ? { name: 'three.js Ray', run: () => peerSpheres(peer) }
-    : { name: 'three.js Ray', run: () => peerTriangles(peerT) };
+// In a child: one kernel against a peer (--pair kind method precision
+// [--peer P1|P2] [--ulps N]), or robust against the method it refines
+// (--base kind [--ulps N]); print the timing.
 const pairArg = process.argv.indexOf('--pair');
 const baseArg = process.argv.indexOf('--base');
 if (pairArg >= 0 || baseArg >= 0) {
-  const kind = process.argv[Math.max(pairArg, baseArg) + 1] as 'sphere' | 'triangle';
-  const [method, precision, ulps] = process.argv.slice(pairArg + 2);
-  const [bUlps] = process.argv.slice(baseArg + 2);
-  const maxUlps = (x: string | undefined) => (x ? Number(x) : undefined);
+  const kind = process.argv[Math.max(pairArg, baseArg) + 1] as Kind;
+  const [method, precision] = process.argv.slice(pairArg + 2);
+  const peerArg = process.argv.indexOf('--peer');
+  const peer = (peerArg >= 0 ? process.argv[peerArg + 1] : 'P1') as PeerId;
+  const ulpsArg = process.argv.indexOf('--ulps');
+  const maxUlps = ulpsArg >= 0 ? Number(process.argv[ulpsArg + 1]) : undefined;
+  const scene = makeScene(n);
+  const out = new Float64Array(n);
   const [t] =
     pairArg >= 0
       ? timePairs(
-          three(kind),
-          [kernel(kind, { method, precision: precision as Precision, maxUlps: maxUlps(ulps) }, scene, out)],
+          peerContestant(peer, kind, scene),
+          [kernel(kind, { method, precision: precision as Precision, maxUlps }, scene, out)],
           n,
           rounds,
         )
       : timePairs(
           kernel(kind, ROBUST_BASE[kind], scene, out),
-          [kernel(kind, { ...ROBUST, maxUlps: maxUlps(bUlps) }, scene, out)],
+          [kernel(kind, { ...ROBUST, maxUlps }, scene, out)],
           n,
           rounds,
         );
@@ -77,47 +76,98 @@ if (pairArg >= 0 || baseArg >= 0) {
   process.exit(0);
 }
 
-// Three fresh processes per pair; the one with the median ratio is reported.
+// REPEATS fresh processes per pair, the repeats interleaved (every pair once,
+// then every pair again), so drift in the machine's load falls on all pairs
+// alike; the run with the median ratio is reported.
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
-function pair(kind: 'sphere' | 'triangle', m: M): PairTiming {
-  const args = ['--pair', kind, m.method, m.precision, ...(m.maxUlps === undefined ? [] : [String(m.maxUlps)])];
-  const runs = Array.from({ length: REPEATS }, () => inChild(args)).sort((a, b) => a.ratio - b.ratio);
-  return runs[runs.length >> 1];
-}
-const sphereTimes = sphereMethods.map((m) => pair('sphere', m));
-const triangleTimes = triangleMethods.map((m) => pair('triangle', m));
-
-function baseRatio(kind: 'sphere' | 'triangle', maxUlps: number): number {
-  const runs = Array.from({ length: REPEATS }, () => inChild(['--base', kind, String(maxUlps)]).ratio).sort(
-    (a, b) => a - b,
-  );
-  return runs[runs.length >> 1];
-}
-// robust at each maxUlps against its base, keyed by maxUlps.
-const robustVsBase = {
-  sphere: Object.fromEntries(ROBUST_ULPS.map((m) => [m, baseRatio('sphere', m)])),
-  triangle: Object.fromEntries(ROBUST_ULPS.map((m) => [m, baseRatio('triangle', m)])),
+const pairs: { kind: Kind; m: Contender; peer: PeerId }[] = [];
+for (const [kind, ms] of [
+  ['sphere', SPHERE_CONTENDERS],
+  ['triangle', TRIANGLE_CONTENDERS],
+] as const)
+  for (const m of ms) for (const peer of PEERS) pairs.push({ kind, m, peer });
+const runs = pairs.map(() => [] as PairTiming[]);
+const ulpsArgs = (m?: number) => (m === undefined ? [] : ['--ulps', String(m)]);
+// robust at each point of its knob against its base, keyed by maxUlps.
+const baseRuns = {
+  sphere: ROBUST_ULPS.map(() => [] as number[]),
+  triangle: ROBUST_ULPS.map(() => [] as number[]),
 };
-const vsBase = (k: 'sphere' | 'triangle') =>
-  ROBUST_ULPS.map((m) => `${robustVsBase[k][m].toFixed(2)} at ${m} ulps`).join(', ');
+for (let r = 0; r < REPEATS; r++) {
+  pairs.forEach((p, i) =>
+    runs[i].push(inChild(['--pair', p.kind, p.m.method, p.m.precision, '--peer', p.peer, ...ulpsArgs(p.m.maxUlps)])),
+  );
+  for (const kind of ['sphere', 'triangle'] as const)
+    ROBUST_ULPS.forEach((u, k) => baseRuns[kind][k].push(inChild(['--base', kind, ...ulpsArgs(u)]).ratio));
+}
+const medianRun = (ts: PairTiming[]) => [...ts].sort((a, b) => a.ratio - b.ratio)[ts.length >> 1];
+const timing = (kind: Kind, m: Contender, peer: PeerId) =>
+  medianRun(runs[pairs.findIndex((p) => p.kind === kind && p.m === m && p.peer === peer)]);
+const times = (kind: Kind, ms: Contender[], peer: PeerId) => ms.map((m) => timing(kind, m, peer));
+const robustVsBase = {
+  sphere: Object.fromEntries(ROBUST_ULPS.map((u, k) => [u, median(baseRuns.sphere[k])])),
+  triangle: Object.fromEntries(ROBUST_ULPS.map((u, k) => [u, median(baseRuns.triangle[k])])),
+};
+const vsBase = (k: Kind) => ROBUST_ULPS.map((u) => `${robustVsBase[k][u].toFixed(2)} at ${u} ulps`).join(', ');
 
 // Errors on the hard cases.
-const entries = buildEntries(sphereTimes, triangleTimes, 400);
+const entries = buildEntries(
+  { P1: times('sphere', SPHERE_CONTENDERS, 'P1'), P2: times('sphere', SPHERE_CONTENDERS, 'P2') },
+  { P1: times('triangle', TRIANGLE_CONTENDERS, 'P1'), P2: times('triangle', TRIANGLE_CONTENDERS, 'P2') },
+  400,
+);
+
+/** Every kernel's ratio against each peer, from its own interleaved pairs. */
+function speedTable(): string {
+  const rows = ['| kernel | M tests/s (pair with P1) | × P1 | × P2 |', '|---|---:|---:|---:|'];
+  for (const [kind, ms] of [
+    ['sphere', SPHERE_CONTENDERS],
+    ['triangle', TRIANGLE_CONTENDERS],
+  ] as const) {
+    const p1 = median(ms.map((m) => timing(kind, m, 'P1').peerMTestsPerS));
+    const p2 = median(ms.map((m) => timing(kind, m, 'P2').peerMTestsPerS));
+    rows.push(`| ${kind}: three.js P1 | ${p1.toFixed(1)} | 1.00 | ${(p1 / p2).toFixed(2)} |`);
+    rows.push(`| ${kind}: three.js P2 | ${p2.toFixed(1)} | ${(p2 / p1).toFixed(2)} | 1.00 |`);
+    for (const m of ms) {
+      const a = timing(kind, m, 'P1'),
+        b = timing(kind, m, 'P2');
+      rows.push(`| ${kind} ${label(m)} | ${a.mTestsPerS.toFixed(1)} | ${a.ratio.toFixed(2)} | ${b.ratio.toFixed(2)} |`);
+    }
+  }
+  return rows.join('\n');
+}
 
 const cpu = cpus()[0]?.model ?? 'unknown CPU';
 const ofRuns = REPEATS === 1 ? 'one run' : `the median of ${REPEATS}`;
 const header = [
-  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with three.js's Ray in fresh processes (${ofRuns}), the ratio from that pair;`,
-  `errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
+  `raylab bench: ${n} ray–primitive pairs (the ordinary scene: unit rays aimed near their primitive), ${rounds} interleaved rounds after 20 warm-up passes, medians; each kernel timed in an interleaved pair with each three.js peer in fresh processes (${ofRuns}, the repeats interleaved), the ratio from that pair.`,
+  `Peers: P1 is three.js's Ray over three.js objects made once per test (a Ray and a Sphere or three Vector3s each); P2 is three.js used well, one Ray, Sphere and three Vector3s reused and filled from the packed arrays per test. Both give three.js's verdicts.`,
+  `Errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
   `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
   `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}), at maxUlps 1, 4, 16, 64: sphere robust/stable ${vsBase('sphere')}; triangle robust/watertight ${vsBase('triangle')} (targets: sphere ≥ 0.6 at 64 and ≥ 0.4 at 4, triangle ≥ 0.75 at 64 and ≥ 0.6 at 4).`,
+  '',
+  '### Speed against both peers',
+  '',
+  speedTable(),
 ].join('\n');
 const md = markdown(entries, header);
 console.log(md);
 mkdirSync('bench-results', { recursive: true });
+const speed = pairs.map((p) => ({
+  kind: p.kind,
+  method: p.m.method,
+  precision: p.m.precision,
+  maxUlps: p.m.maxUlps,
+  peer: p.peer,
+  ...timing(p.kind, p.m, p.peer),
+}));
 writeFileSync(
   'bench-results/report.json',
-  JSON.stringify({ node: process.version, cpu, three: THREE_REVISION, n, rounds, robustVsBase, entries }, null, 2),
+  JSON.stringify(
+    { node: process.version, cpu, three: THREE_REVISION, n, rounds, repeats: REPEATS, robustVsBase, speed, entries },
+    null,
+    2,
+  ),
 );
 writeFileSync('bench-results/report.md', md + '\n');
 writeFileSync('bench-results/report.svg', svg(entries, 'raylab: speed against wrong verdicts on the hard cases'));

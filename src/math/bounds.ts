@@ -260,7 +260,7 @@ export const BOUNDS: MethodBounds[] = [
       ordinary: { wrong: 0, t: 2 ** 15, bary: 2 ** 17 }, // 9693, 50900
       'near-edge': { wrong: INF, t: 256, bary: 512 }, // 192 wrong, 88, 196
       'near-parallel': { wrong: 0, t: 8, bary: 8 }, // 3, 2.28
-      sliver: { wrong: INF, t: 4, bary: INF }, // 363 wrong, 2, 1.6e7
+      sliver: { wrong: INF, t: 2 ** 21, bary: INF }, // 363 wrong, 5.8e5 (U, V, W now in float32, as a shader forms them), 1.6e7
       'tri-offset': { wrong: INF, t: INF, bary: INF }, // 147 wrong, 1.1e9, 1.6e7
       'fan-edges': { wrong: 0, t: 8, bary: 32, cracks: 0 }, // 3, 15.1
       'ico-edges': { wrong: 0, t: 4, bary: 32, cracks: 0 }, // 2, 11
