@@ -4,6 +4,7 @@
 // in; { type: 'progress', done, total, label } and { type: 'done', entries,
 // svg, header } out; and { type: 'cracks', options } in, { type: 'cracks',
 // image } out (the page's crack view, src/bench/cracks.ts).
+import { DEFAULT_MAX_ULPS } from '../math';
 import { castCracks, type CrackOptions } from './cracks';
 import {
   buildEntries,
@@ -53,7 +54,7 @@ function run(n: number, rounds: number, cases: number): void {
   step('the hard cases against exact');
   const entries = buildEntries(st, tt, cases);
   step('drawing');
-  const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family. robust runs at ${rs.ratio.toFixed(2)}× stable’s throughput and ${rt.ratio.toFixed(2)}× watertight’s.`;
+  const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family. robust (t certified within ${DEFAULT_MAX_ULPS} ulps) runs at ${rs.ratio.toFixed(2)}× stable’s throughput and ${rt.ratio.toFixed(2)}× watertight’s.`;
   post({ type: 'done', entries, svg: svg(entries, 'speed against wrong verdicts, measured in this browser'), header });
 }
 

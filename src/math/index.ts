@@ -48,7 +48,7 @@ export { intersectSpheres, intersectTriangles } from './batch';
 export type { SphereBatchOptions, TriangleBatchOptions } from './batch';
 export { sphereTextbook, sphereStable } from './sphere';
 export { triangleCramer, triangleMollerTrumbore, triangleWatertight } from './triangle';
-export { sphereRobust } from './robust';
+export { DEFAULT_MAX_ULPS, sphereRobust } from './robust';
 export { triangleRobust } from './robustTriangle';
 export { sphereExact, triangleExact, ratToDouble, decompose, isqrt } from './exact';
 export { REASONS } from './validate';

@@ -271,16 +271,19 @@ describe('the page', () => {
     expect(rows).toContain('sphere three.js Ray');
     expect(rows).toContain('sphere three.js Ray, reused (P2)');
     expect(rows).toContain('triangle three.js Ray, reused (P2)');
-    expect(rows).toContain('sphere robust float64');
+    // robust at each point of its error knob (t certified within 1, 4, 16, 64 ulps)
+    for (const u of [1, 4, 16, 64]) {
+      expect(rows).toContain(`sphere robust float64 ≤${u} ulps`);
+      expect(rows).toContain(`triangle robust float64 ≤${u} ulps`);
+    }
     expect(rows).toContain('triangle watertight float32');
-    expect(rows).toContain('triangle robust float64');
-    // both three.js peers and every method × precision with a batch kernel
-    expect(rows.length).toBe(2 + 5 + (2 + 7));
+    // both three.js peers and every method × precision with a batch kernel, robust four times
+    expect(rows.length).toBe(2 + (4 + 4) + (2 + (6 + 4)));
     // robust: no wrong verdict on the sphere or the triangle hard cases, β and γ within 4 u
-    const robust = await page.textContent('[data-entry="sphere robust float64"] td:nth-child(4)');
+    const robust = await page.textContent('[data-entry="sphere robust float64 ≤4 ulps"] td:nth-child(4)');
     expect(robust).toMatch(/^0 \//);
-    expect(await page.textContent('[data-entry="triangle robust float64"] td:nth-child(4)')).toMatch(/^0 \//);
-    const bary = Number(await page.textContent('[data-entry="triangle robust float64"] td:nth-child(6)'));
+    expect(await page.textContent('[data-entry="triangle robust float64 ≤4 ulps"] td:nth-child(4)')).toMatch(/^0 \//);
+    const bary = Number(await page.textContent('[data-entry="triangle robust float64 ≤4 ulps"] td:nth-child(6)'));
     expect(bary).toBeLessThanOrEqual(4);
     // robust timed against the methods it refines, as the CLI does
     expect(await page.textContent('[data-panel="speed"] [role="status"]')).toMatch(
