@@ -40,3 +40,14 @@ export { REASONS } from './validate';
 export { ulpDistance, ulpDistance32 } from './ulp';
 export { computeSlips, createSlips } from './slips';
 export type { Slips } from './slips';
+export {
+  castRays,
+  createCastHits,
+  createCastScratch,
+  type CastHits,
+  type CastOptions,
+  type CastScene,
+  type CastScratch,
+  type CastSphereMethod,
+  type CastTriangleMethod,
+} from './cast';
