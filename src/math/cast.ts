@@ -12,15 +12,18 @@
 // nearest hit is the one traceSphere/traceTriangle would report.
 //
 // β and γ are the method's own numbers, the values its trace shows: for each
-// ray whose nearest hit is a triangle, traceTriangle runs on that ray alone
-// (the method's n = 1 steps path) into a reused trace. Only triangle pixels pay
-// for it; the kernels stay the fast path for the rest (src/eye/bench.ts
-// measures the cost).
+// ray whose nearest hit is a triangle, the method's core runs on that ray alone
+// with a steps object (n = 1), the call traceTriangle makes. Only triangle
+// pixels pay for it; the kernels stay the fast path for the rest. Measured per
+// triangle pixel: ~0.05–0.2 µs (cramer … watertight, float32 included; a
+// traceTriangle call costs 0.2–1 µs) and ~14 µs for robust, whose steps path
+// computes exact's correctly rounded β and γ in BigInt (robustTriangle.ts) —
+// src/eye/bench.ts reports what that costs an image.
 
 import { intersectSpheres, intersectTriangles, type SphereBatchOptions, type TriangleBatchOptions } from './batch';
-import { createTriangleTrace, traceTriangle } from './trace';
-import type { Precision, Ray, SphereMethod, TriangleMethod, TriangleOptions, TriangleTrace } from './types';
-import type { Vec3 } from './vec3';
+import { createTriangleTrace, TRIANGLE_CORES, TRIANGLE_CORES_32, type TriangleCore } from './trace';
+import type { Precision, SphereMethod, TriangleMethod, TriangleSteps } from './types';
+import { resolveRange } from './validate';
 
 /** The methods castRays can cast with: those with a batch kernel (exact has none). */
 export type CastSphereMethod = Exclude<SphereMethod, 'exact'>;
@@ -71,25 +74,24 @@ export interface CastScratch {
   triangleCopied: number[];
   /** One primitive's t per ray. */
   t: Float64Array;
-  /** traceTriangle's ray, options and trace, reused for β and γ. */
-  ray: Ray;
-  triangle: { a: Vec3; b: Vec3; c: Vec3 };
-  traceOptions: TriangleOptions;
-  trace: TriangleTrace;
+  /** One ray, one triangle, one t and a steps object: the n = 1 call that gives β and γ. */
+  ray: Float64Array;
+  prim: Float64Array;
+  t1: Float64Array;
+  steps: TriangleSteps;
 }
 
 export function createCastScratch(): CastScratch {
-  const v = (): Vec3 => ({ x: 0, y: 0, z: 0 });
   return {
     sphereCopies: [],
     triangleCopies: [],
     sphereCopied: [],
     triangleCopied: [],
     t: new Float64Array(0),
-    ray: { origin: v(), direction: v() },
-    triangle: { a: v(), b: v(), c: v() },
-    traceOptions: {},
-    trace: createTriangleTrace(),
+    ray: new Float64Array(6),
+    prim: new Float64Array(9),
+    t1: new Float64Array(1),
+    steps: createTriangleTrace(),
   };
 }
 
@@ -104,6 +106,7 @@ export function createCastHits(n: number): CastHits {
 }
 
 const shared = createCastScratch();
+const range = [0, 0];
 const sphereOptions: SphereBatchOptions = {};
 const triangleOptions: TriangleBatchOptions = {};
 
@@ -225,7 +228,20 @@ export function castRays(rays: Float64Array, scene: CastScene, hits: CastHits, o
   return count;
 }
 
-/** β, γ of each triangle hit from the method's trace of that ray alone. */
+/** The float64 and float32 implementations of each triangle method (trace.ts's tables). */
+function triangleCore(method: CastTriangleMethod, precision: Precision): TriangleCore {
+  const core = (precision === 'float32' ? TRIANGLE_CORES_32 : TRIANGLE_CORES)[method];
+  // checkMethods let through only methods with a kernel, and each has a core.
+  if (core === undefined) throw new RangeError(`castRays: no ${precision} core for '${method}'`);
+  return core;
+}
+
+/**
+ * β, γ of each triangle hit: the method's core on that ray alone, n = 1 with a
+ * steps object — the very call traceTriangle makes (trace.ts), so the numbers
+ * are the ones its trace shows (tests/math/cast.test.ts holds them bit for bit).
+ * The kernel already found the hit, so the input passed the trace's checks.
+ */
 function fillBarycentrics(
   rays: Float64Array,
   tris: Float64Array,
@@ -235,42 +251,26 @@ function fillBarycentrics(
   s: CastScratch,
   options: CastOptions,
 ): void {
-  const o = s.traceOptions;
-  o.method = options.triangleMethod ?? 'watertight';
-  o.precision = options.precision ?? 'float64';
-  o.tMin = options.tMin;
-  o.tMax = options.tMax;
-  o.cullBackfaces = options.cullBackfaces === true;
+  const core = triangleCore(options.triangleMethod ?? 'watertight', options.precision ?? 'float64');
+  // β and γ do not depend on the range (every method computes them before it decides),
+  // but the call is the trace's: [tMin, tMax] resolved as it resolves them.
+  if (!resolveRange(options.tMin, options.tMax, range)) return;
+  const cull = options.cullBackfaces === true;
   const ray = s.ray,
-    e = ray.origin,
-    d = ray.direction;
-  const tri = s.triangle;
+    prim = s.prim,
+    steps = s.steps,
+    t1 = s.t1;
   let loaded = -1;
   for (let k = 0; k < n; k++) {
     const q = hits.primitive[k] - nS;
     if (q < 0) continue;
     if (q !== loaded) {
-      const j = 9 * q;
-      tri.a.x = tris[j];
-      tri.a.y = tris[j + 1];
-      tri.a.z = tris[j + 2];
-      tri.b.x = tris[j + 3];
-      tri.b.y = tris[j + 4];
-      tri.b.z = tris[j + 5];
-      tri.c.x = tris[j + 6];
-      tri.c.y = tris[j + 7];
-      tri.c.z = tris[j + 8];
+      for (let i = 0; i < 9; i++) prim[i] = tris[9 * q + i];
       loaded = q;
     }
-    const i = 6 * k;
-    e.x = rays[i];
-    e.y = rays[i + 1];
-    e.z = rays[i + 2];
-    d.x = rays[i + 3];
-    d.y = rays[i + 4];
-    d.z = rays[i + 5];
-    const tr = traceTriangle(ray, tri, o, s.trace);
-    hits.beta[k] = tr.beta;
-    hits.gamma[k] = tr.gamma;
+    for (let i = 0; i < 6; i++) ray[i] = rays[6 * k + i];
+    core(ray, prim, t1, 1, range[0], range[1], cull, steps);
+    hits.beta[k] = steps.beta;
+    hits.gamma[k] = steps.gamma;
   }
 }
