@@ -361,6 +361,33 @@ describe('scratch', () => {
     }
   });
 
+  test('more rays than last time: the copies grow to cover them', () => {
+    const scratch = createCastScratch();
+    const scene: CastScene = {
+      spheres: new Float64Array([0, 0, 0, 1]),
+      triangles: new Float64Array([-1, -1, -3, 2, -1, -3, -1, 2, -3]),
+    };
+    const one = new Float64Array([0, 0, 5, 0, 0, -1]);
+    castRays(one, scene, createCastHits(1), { scratch });
+    // Ray 0 meets the sphere at t = 4; rays 1 and 2 pass beside it and meet the triangle at t = 8.
+    const three = new Float64Array([0, 0, 5, 0, 0, -1, 1.2, -0.5, 5, 0, 0, -1, -0.5, 1.2, 5, 0, 0, -1]);
+    const h = createCastHits(3);
+    castRays(three, scene, h, { scratch });
+    expect([...h.primitive]).toEqual([0, 1, 1]);
+    expect([...h.t]).toEqual([4, 8, 8]);
+    // A new scene cast with one ray refreshes one copy; three rays again must not see the old scene's in copies 1, 2.
+    const moved: CastScene = {
+      spheres: new Float64Array([0, 0, 0, 1]),
+      triangles: new Float64Array([-1, -1, -2, 2, -1, -2, -1, 2, -2]),
+    };
+    castRays(one, moved, createCastHits(1), { scratch });
+    castRays(three, moved, h, { scratch });
+    const fresh = createCastHits(3);
+    castRays(three, moved, fresh, { scratch: createCastScratch() });
+    expect([...h.t]).toEqual([...fresh.t]);
+    expect(h.t[1]).toBeCloseTo(7, 12);
+  });
+
   test('count casts a prefix and leaves the rest alone', () => {
     const h = createCastHits(3);
     h.t[2] = 123;
