@@ -56,6 +56,9 @@ describe('camera basis', () => {
     const i = 6 * 128;
     expect(rays[i + 4] / -rays[i + 5]).toBeCloseTo(Math.tan((25 * Math.PI) / 180) * (1 - 1 / 144), 14);
     expect(rays[i + 5]).toBe(-1);
+    // Square pixels: row 72, column 0 is tan 25°·(256/144)·(1 − 1/256) to the left.
+    const j = 6 * (72 * 256);
+    expect(rays[j + 3] / -rays[j + 5]).toBeCloseTo(-Math.tan((25 * Math.PI) / 180) * (256 / 144) * (1 - 1 / 256), 14);
   });
 
   test.each([
