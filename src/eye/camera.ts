@@ -219,3 +219,16 @@ export function pixelDirection(cam: Camera, p: number, length: number, out: Vec3
   out.z = z * k;
   return true;
 }
+
+/**
+ * The vertical field of view (degrees) at which a sphere of radius R at
+ * `center`, seen from e and looked at, spans `fraction` of the image height:
+ * 2·atan(R/(fraction·|center − e|)). For the hard cases: a sphere of radius
+ * 0.01 at distance 1000 subtends 10⁻⁵ rad, a 600th of a pixel at 50°, so no
+ * pixel ray comes near it until the view is zoomed. NaN when e is inside or on the sphere.
+ */
+export function fovToFit(e: Vec3, center: Vec3, R: number, fraction = 0.6): number {
+  const dist = Math.hypot(center.x - e.x, center.y - e.y, center.z - e.z);
+  if (!(dist > R && fraction > 0)) return NaN;
+  return (2 * Math.atan(R / (fraction * dist)) * 180) / Math.PI;
+}
