@@ -345,7 +345,8 @@ describe('shadows and acne', { timeout: 120_000 }, () => {
     const lit = renderEye(s, { light, width: 128, height: 72, fovDeg: 70 });
     const dark = rgb(img.pixels, k),
       bright = rgb(lit.pixels, k);
-    for (let i = 0; i < 3; i++) expect(dark[i]).toBe(Math.floor(bright[i] * 0.4 + 0.5) === 0 ? 0 : dark[i]);
-    expect(dark[0] + dark[1] + dark[2]).toBeLessThan(0.5 * (bright[0] + bright[1] + bright[2]));
+    // Both are the same α, β, γ mix, rounded to bytes: dark = 0.4·bright to within one step of each rounding.
+    for (let i = 0; i < 3; i++) expect(Math.abs(dark[i] - 0.4 * bright[i])).toBeLessThanOrEqual(1);
+    expect(bright[0] + bright[1] + bright[2]).toBeGreaterThan(100);
   });
 });

@@ -1,0 +1,237 @@
+// The eye worker's protocol, driven in node: the worker side (server.ts) keeps
+// the newest request and transfers the pixels; the main-thread side
+// (client.ts) keeps one request in flight, sends the newest when the answer
+// comes, recycles buffers, and falls back to rendering on the main thread.
+import { describe, expect, test } from 'vitest';
+import { createEyeClient, type WorkerLike } from '../../src/eye/client';
+import type { EyeRenderRequest, EyeRenderResult, EyeWorkerReply } from '../../src/eye/protocol';
+import { renderEye, type EyeScene } from '../../src/eye/render';
+import { createEyeServer } from '../../src/eye/server';
+import { defaultState } from '../../src/state/state';
+
+function scene(): EyeScene {
+  const s = defaultState();
+  return { e: s.e, d: s.d, center: s.center, radius: s.radius, a: s.a, b: s.b, c: s.c };
+}
+const small = { width: 32, height: 18 };
+
+function makeServer() {
+  const posted: { m: EyeWorkerReply; transfer: Transferable[] }[] = [];
+  const queue: (() => void)[] = [];
+  const server = createEyeServer(
+    (m, transfer) => posted.push({ m, transfer }),
+    (run) => queue.push(run),
+    () => 0,
+  );
+  const flush = () => {
+    while (queue.length) queue.shift()!();
+  };
+  return { server, posted, flush, queue };
+}
+
+const req = (id: number, extra: Partial<EyeRenderRequest> = {}): EyeRenderRequest => ({
+  type: 'render',
+  id,
+  scene: scene(),
+  options: { ...small },
+  ...extra,
+});
+
+describe('worker side', () => {
+  test('renders a request and transfers its pixels', () => {
+    const { server, posted, flush } = makeServer();
+    server.onMessage(req(1));
+    expect(posted).toHaveLength(0); // rendered on the scheduled turn, not inside onmessage
+    flush();
+    expect(posted).toHaveLength(1);
+    const { m, transfer } = posted[0];
+    expect(m.type).toBe('image');
+    const r = m as EyeRenderResult;
+    expect(r.id).toBe(1);
+    expect(r.pixels.byteLength).toBe(4 * 32 * 18);
+    expect(transfer).toEqual([r.pixels]);
+    const direct = renderEye(scene(), small);
+    expect(r.counts).toEqual(direct.counts);
+    expect([...new Uint8ClampedArray(r.pixels)]).toEqual([...direct.pixels]);
+    expect(r.explainedPixel).toBe(direct.explainedPixel);
+    expect(typeof r.renderMs).toBe('number');
+  });
+
+  test('requests queued during a render: only the newest is rendered, the rest are dropped with their buffers', () => {
+    const { server, posted, flush } = makeServer();
+    const buf = new ArrayBuffer(4 * 32 * 18);
+    server.onMessage(req(1));
+    server.onMessage(req(2, { pixels: buf }));
+    server.onMessage(req(3));
+    flush();
+    expect(posted.map((p) => [p.m.type, p.m.id])).toEqual([
+      ['dropped', 1],
+      ['dropped', 2],
+      ['image', 3],
+    ]);
+    expect((posted[1].m as { pixels?: ArrayBuffer }).pixels).toBe(buf);
+    expect(posted[1].transfer).toEqual([buf]);
+  });
+
+  test('a returned buffer of the right size is drawn into', () => {
+    const { server, posted, flush } = makeServer();
+    const buf = new ArrayBuffer(4 * 32 * 18);
+    server.onMessage(req(1, { pixels: buf }));
+    flush();
+    expect((posted[0].m as EyeRenderResult).pixels).toBe(buf);
+  });
+
+  test('a bad option answers with an error; other messages are ignored', () => {
+    const { server, posted, flush } = makeServer();
+    server.onMessage({ type: 'hello' });
+    server.onMessage(null);
+    server.onMessage(req(4, { options: { shadows: 'soft' as never } }));
+    flush();
+    expect(posted).toHaveLength(1);
+    expect(posted[0].m).toMatchObject({ type: 'error', id: 4 });
+    expect((posted[0].m as { message: string }).message).toMatch(/shadows/);
+  });
+});
+
+/** A worker in the same thread: each post is cloned (as structured clone would) and answered on demand by a server. */
+class FakeWorker implements WorkerLike {
+  onmessage: ((ev: MessageEvent) => void) | null = null;
+  onerror: ((ev: Event) => void) | null = null;
+  sent: EyeRenderRequest[] = [];
+  transfers: Transferable[][] = [];
+  terminated = false;
+  private queue: (() => void)[] = [];
+  private server = createEyeServer(
+    (m) => this.onmessage?.({ data: m } as MessageEvent),
+    (run) => this.queue.push(run),
+  );
+  postMessage(message: unknown, transfer: Transferable[]): void {
+    const copy = structuredClone(message) as EyeRenderRequest;
+    this.sent.push(copy);
+    this.transfers.push(transfer);
+    this.server.onMessage(copy);
+  }
+  /** Lets the worker run the renders scheduled so far (not those its answers cause). */
+  answer(): void {
+    for (const run of this.queue.splice(0)) run();
+  }
+  fail(): void {
+    this.onerror?.({} as Event);
+  }
+  terminate(): void {
+    this.terminated = true;
+  }
+}
+
+describe('main-thread side', () => {
+  test('one request in flight; the newest waiting one goes when the answer comes', () => {
+    const w = new FakeWorker();
+    const images: EyeRenderResult[] = [];
+    const client = createEyeClient({ createWorker: () => w, onImage: (r) => images.push(r) });
+    expect(client.mode).toBe('worker');
+    const s = scene();
+    client.request(s, small);
+    // A drag: three more moves while the first is rendered.
+    for (const x of [-3, -2, -1]) {
+      s.e.x = x;
+      client.request(s, small);
+    }
+    expect(w.sent).toHaveLength(1);
+    w.answer();
+    expect(images.map((r) => r.id)).toEqual([1]);
+    // Only the newest of the three was sent, with e as it was then.
+    expect(w.sent).toHaveLength(2);
+    expect(w.sent[1].id).toBe(4);
+    expect(w.sent[1].scene.e.x).toBe(-1);
+    w.answer();
+    expect(images.map((r) => r.id)).toEqual([1, 4]);
+    expect(images[1].counts).toEqual(renderEye({ ...scene(), e: { ...s.e } }, small).counts);
+  });
+
+  test('the request is copied when made: changing the state afterwards does not change what is rendered', () => {
+    const w = new FakeWorker();
+    const client = createEyeClient({ createWorker: () => w, onImage: () => {} });
+    const s = scene();
+    client.request(s, small);
+    s.e.x = 100;
+    client.request(s, { ...small, target: { x: 1, y: 2, z: 3 } });
+    const target = { x: 7, y: 7, z: 7 };
+    client.request(s, { ...small, target });
+    target.x = 8;
+    s.e.x = -7;
+    w.answer();
+    expect(w.sent[0].scene.e.x).toBe(-4);
+    expect(w.sent[1].scene.e.x).toBe(100);
+    expect(w.sent[1].options.target).toEqual({ x: 7, y: 7, z: 7 });
+  });
+
+  test('a recycled buffer travels with the next request and comes back drawn', () => {
+    const w = new FakeWorker();
+    const images: EyeRenderResult[] = [];
+    const client = createEyeClient({ createWorker: () => w, onImage: (r) => images.push(r) });
+    client.request(scene(), small);
+    w.answer();
+    const buf = images[0].pixels;
+    client.recycle(buf);
+    client.request(scene(), small);
+    expect(w.transfers[1]).toEqual([buf]);
+    expect(w.sent[1].pixels).toBeInstanceOf(ArrayBuffer);
+  });
+
+  test('no worker (the constructor throws): renders on the main thread, newest only', () => {
+    const runs: (() => void)[] = [];
+    const images: EyeRenderResult[] = [];
+    const client = createEyeClient({
+      createWorker: () => {
+        throw new Error('blocked');
+      },
+      onImage: (r) => images.push(r),
+      schedule: (run) => runs.push(run),
+    });
+    expect(client.mode).toBe('main-thread');
+    const s = scene();
+    client.request(s, small);
+    s.e.x = -3;
+    client.request(s, small);
+    expect(runs).toHaveLength(1);
+    runs.shift()!();
+    expect(images.map((r) => r.id)).toEqual([2]);
+    expect(images[0].counts).toEqual(renderEye({ ...scene(), e: { x: -3, y: 1, z: 3 } }, small).counts);
+    expect(images[0].pixels.byteLength).toBe(4 * 32 * 18);
+  });
+
+  test('a worker that fails before answering: the request in flight is redone on the main thread', () => {
+    const w = new FakeWorker();
+    const runs: (() => void)[] = [];
+    const images: EyeRenderResult[] = [];
+    const client = createEyeClient({
+      createWorker: () => w,
+      onImage: (r) => images.push(r),
+      schedule: (run) => runs.push(run),
+    });
+    client.request(scene(), small);
+    w.fail();
+    expect(client.mode).toBe('main-thread');
+    expect(w.terminated).toBe(true);
+    runs.shift()!();
+    expect(images.map((r) => r.id)).toEqual([1]);
+  });
+
+  test('a bad option is reported, and the next request still goes', () => {
+    const w = new FakeWorker();
+    const errors: string[] = [];
+    const images: EyeRenderResult[] = [];
+    const client = createEyeClient({
+      createWorker: () => w,
+      onImage: (r) => images.push(r),
+      onError: (m) => errors.push(m),
+    });
+    client.request(scene(), { ...small, fovDeg: -1 });
+    client.request(scene(), small);
+    w.answer();
+    w.answer();
+    expect(errors).toHaveLength(1);
+    expect(errors[0]).toMatch(/fovDeg/);
+    expect(images.map((r) => r.id)).toEqual([2]);
+  });
+});
