@@ -153,9 +153,9 @@ describe('main-thread side', () => {
     const client = createEyeClient({ createWorker: () => w, onImage: () => {} });
     const s = scene();
     client.request(s, small);
-    s.e.x = 100;
-    client.request(s, { ...small, target: { x: 1, y: 2, z: 3 } });
+    // While the first renders: one with a target, then the caller's objects change.
     const target = { x: 7, y: 7, z: 7 };
+    s.e.x = 100;
     client.request(s, { ...small, target });
     target.x = 8;
     s.e.x = -7;
@@ -163,6 +163,16 @@ describe('main-thread side', () => {
     expect(w.sent[0].scene.e.x).toBe(-4);
     expect(w.sent[1].scene.e.x).toBe(100);
     expect(w.sent[1].options.target).toEqual({ x: 7, y: 7, z: 7 });
+    // Twice more, so that both slots are reused with a target vector of their own.
+    for (const x of [8, 9]) {
+      target.x = x;
+      client.request(s, { ...small, target });
+      target.x = -1;
+      w.answer();
+    }
+    w.answer();
+    expect(w.sent.map((m) => m.options.target?.x)).toEqual([undefined, 7, 8, 9]);
+    expect(w.sent[3].scene.e.x).toBe(-7);
   });
 
   test('a recycled buffer travels with the next request and comes back drawn', () => {
