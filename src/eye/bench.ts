@@ -1,0 +1,101 @@
+// npm run bench:eye: the eye's image timed per method × precision, shadows
+// off and on (the error-bounded offset), on the default scene (or a preset:
+// --scene=tri-inside, where the triangle fills the view; --large for 512 × 288).
+// Prints ms per image and rays per second (primary + shadow rays). Never a
+// test: the machine is shared, so each row also gives its time as a ratio to
+// stable + watertight float64 without shadows, timed in the same interleaved
+// rounds (src/bench/harness.ts).
+import { loadavg, cpus } from 'node:os';
+import type { CastSphereMethod, CastTriangleMethod, Precision } from '../math';
+import { timeInterleaved, type Contestant } from '../bench/harness';
+import { HARD_CASES, PRESETS } from '../state/presets';
+import { defaultState } from '../state/state';
+import { LARGE_HEIGHT, LARGE_WIDTH } from './camera';
+import { createEyeImage, createEyeScratch, renderEye, type EyeOptions, type EyeScene } from './render';
+
+const args = process.argv.slice(2);
+const arg = (name: string) => args.find((a) => a.startsWith(`--${name}=`))?.split('=')[1];
+const large = args.includes('--large');
+const sceneId = arg('scene') ?? 'default';
+const rounds = Number(arg('rounds') ?? 15);
+/** Only rows whose label contains this (the reference row is always timed). */
+const only = arg('only');
+
+function sceneFor(id: string): EyeScene {
+  const s = defaultState();
+  const base: EyeScene = { e: s.e, d: s.d, center: s.center, radius: s.radius, a: s.a, b: s.b, c: s.c };
+  if (id === 'default') return base;
+  const p = [...PRESETS, ...HARD_CASES].find((x) => x.id === id);
+  if (!p) throw new RangeError(`unknown scene '${id}' (default, or a preset id)`);
+  const v = (a: readonly number[]) => ({ x: a[0], y: a[1], z: a[2] });
+  return {
+    ...base,
+    e: v(p.e),
+    d: v(p.d),
+    center: p.center ? v(p.center) : base.center,
+    radius: p.radius ?? base.radius,
+    a: p.a ? v(p.a) : base.a,
+    b: p.b ? v(p.b) : base.b,
+    c: p.c ? v(p.c) : base.c,
+  };
+}
+
+const scene = sceneFor(sceneId);
+const size = large ? { width: LARGE_WIDTH, height: LARGE_HEIGHT } : {};
+
+const combos: [CastSphereMethod, CastTriangleMethod, Precision][] = [];
+for (const p of ['float64', 'float32'] as const)
+  for (const sm of ['stable', 'textbook', 'robust'] as const)
+    for (const tm of ['watertight', 'cramer', 'moller-trumbore', 'robust'] as const)
+      if (p === 'float64' || (sm !== 'robust' && tm !== 'robust')) combos.push([sm, tm, p]);
+
+interface Row {
+  label: string;
+  options: EyeOptions;
+  rays: number;
+}
+const rows: Row[] = [];
+const contestants: Contestant[] = [];
+for (const [sm, tm, p] of combos)
+  for (const shadows of ['off', 'offset'] as const) {
+    const label = `${sm} + ${tm}, ${p}, shadows ${shadows}`;
+    if (only !== undefined && rows.length > 0 && !label.includes(only)) continue;
+    const options: EyeOptions = { sphereMethod: sm, triangleMethod: tm, precision: p, shadows, ...size };
+    // Each contestant its own image and scratch, as the worker has.
+    const img = createEyeImage(),
+      scratch = createEyeScratch();
+    renderEye(scene, options, img, scratch);
+    const rays = img.width * img.height + img.counts.shadowRays;
+    rows.push({ label, options, rays });
+    contestants.push({
+      name: label,
+      run: () => renderEye(scene, options, img, scratch).counts.sphere,
+    });
+  }
+
+const t = timeInterleaved(contestants, 1, rounds, 5);
+const ref = t[0].medianMs; // stable + watertight float64, shadows off
+const budget = (r: Row) => {
+  const o = r.options;
+  if (size.width) return '';
+  if (o.sphereMethod === 'robust' || o.triangleMethod === 'robust') return '≤ 20';
+  if (o.sphereMethod === 'stable' && o.triangleMethod === 'watertight')
+    return o.precision === 'float32' ? '≤ 16' : '≤ 8';
+  return '';
+};
+
+const img0 = renderEye(scene, rows[0].options);
+const [l1, l5] = loadavg();
+console.log(
+  `eye image ${img0.width}×${img0.height}, scene '${sceneId}' (${img0.counts.sphere} sphere, ${img0.counts.triangle} triangle pixels), ${rounds} interleaved rounds; ${cpus().length} cores, load ${l1.toFixed(2)} / ${l5.toFixed(2)} (1 / 5 min)`,
+);
+console.log(
+  '| method + method, precision, shadows | ms/image (median) | min | M rays/s | × stable+watertight f64 | target ms |',
+);
+console.log('|---|---:|---:|---:|---:|---:|');
+t.forEach((x, i) => {
+  const r = rows[i];
+  console.log(
+    `| ${r.label} | ${x.medianMs.toFixed(2)} | ${x.minMs.toFixed(2)} | ${(r.rays / x.medianMs / 1e3).toFixed(1)} | ${(x.medianMs / ref).toFixed(2)} | ${budget(r)} |`,
+  );
+});
