@@ -17,6 +17,7 @@ import {
   type CastTriangleMethod,
   type Precision,
 } from '../../src/math';
+import { robustBarycentricCount } from '../../src/math/cast';
 import { cameraBasis, createCamera, fillPixelRays, sceneMiddle } from '../../src/eye/camera';
 import { prng } from '../../src/bench/scene';
 import { defaultState } from '../../src/state/state';
@@ -190,6 +191,78 @@ describe('castRays equals the traces, bit for bit', () => {
     // The scenes exercise every primitive kind (a scene with no hits would prove nothing).
     expect(sphereHits).toBeGreaterThan(1000);
     expect(triangleHits).toBeGreaterThan(1000);
+  });
+});
+
+describe("robust's β, γ: the certified path reproduces robust's own numbers", () => {
+  // robust reports exact's β, γ correctly rounded (BigInt, ~14 µs a ray); castRays certifies
+  // the same doubles in double-double with Ziv's rounding test and falls back to robust's
+  // steps path when it cannot. Scenes chosen to stress it: ordinary, slivers 1e-9 wide,
+  // scale 1e6, offsets 1e7, and weights whose exact β, γ are 0, ½, ¼, ⅓ (ties and edges).
+  test('bit for bit against traceTriangle on 30,000 hits, and certified for most', () => {
+    const rnd = prng(5);
+    let hitsSeen = 0,
+      bad = 0,
+      first = '';
+    const before = { ...robustBarycentricCount };
+    for (let sc = 0; sc < 60; sc++) {
+      const kind = sc % 5;
+      const S = kind === 2 ? 1e6 : 1,
+        off = kind === 3 ? 1e7 : 0;
+      const tri = new Float64Array(9);
+      for (let i = 0; i < 9; i++) tri[i] = off + (rnd() - 0.5) * 8 * S;
+      if (kind === 1)
+        for (let i = 0; i < 3; i++) tri[6 + i] = tri[i] + (tri[3 + i] - tri[i]) * 0.5 + (rnd() - 0.5) * 1e-9;
+      const n = 500;
+      const rays = new Float64Array(6 * n);
+      const e = [0, 1, 2].map(() => off + (rnd() - 0.5) * 30 * S);
+      for (let k = 0; k < n; k++) {
+        let b = rnd(),
+          g = rnd() * (1 - b);
+        if (kind === 4)
+          [b, g] = [
+            [0, 0.5],
+            [0.5, 0.25],
+            [0.25, 0.5],
+            [1 / 3, 1 / 3],
+          ][k % 4];
+        const p = [0, 1, 2].map((j) => tri[j] + b * (tri[3 + j] - tri[j]) + g * (tri[6 + j] - tri[j]));
+        rays.set([...e, p[0] - e[0], p[1] - e[1], p[2] - e[2]], 6 * k);
+      }
+      const hits = createCastHits(n);
+      const scene = { spheres: new Float64Array(0), triangles: tri };
+      castRays(rays, scene, hits, { triangleMethod: 'robust' });
+      const tr = {
+        a: { x: tri[0], y: tri[1], z: tri[2] },
+        b: { x: tri[3], y: tri[4], z: tri[5] },
+        c: { x: tri[6], y: tri[7], z: tri[8] },
+      };
+      for (let k = 0; k < n; k++) {
+        if (hits.primitive[k] !== 0) continue;
+        hitsSeen++;
+        const want = traceTriangle(
+          {
+            origin: { x: e[0], y: e[1], z: e[2] },
+            direction: { x: rays[6 * k + 3], y: rays[6 * k + 4], z: rays[6 * k + 5] },
+          },
+          tr,
+          { method: 'robust' },
+          tTrace,
+        );
+        if (!Object.is(want.beta, hits.beta[k]) || !Object.is(want.gamma, hits.gamma[k])) {
+          if (bad++ === 0)
+            first = `scene ${sc} ray ${k}: trace ${want.beta}, ${want.gamma}; cast ${hits.beta[k]}, ${hits.gamma[k]}`;
+        }
+      }
+    }
+    expect(bad, first).toBe(0);
+    expect(hitsSeen).toBeGreaterThan(25000);
+    const certified = robustBarycentricCount.certified - before.certified,
+      fallback = robustBarycentricCount.fallback - before.fallback;
+    expect(certified + fallback).toBe(hitsSeen);
+    // The fast path does the work; robust's own path takes the edges and the undecidable.
+    expect(certified).toBeGreaterThan(0.85 * hitsSeen);
+    expect(fallback).toBeGreaterThan(100);
   });
 });
 
