@@ -266,6 +266,33 @@ describe("robust's β, γ: the certified path reproduces robust's own numbers", 
   });
 });
 
+describe("robust's β next to a power of two (the gap below ½ is half the gap above)", () => {
+  // a = 0, b = x̂, c = ŷ: on the plane z = 0, β = x and γ = y. From e = (½, ¼, 1) along
+  // d = (δ, 0, −1) the ray meets the plane at t = 1, where β = ½ + δ exactly. Doubles
+  // near ½: 2⁻⁵⁴ apart below it, 2⁻⁵³ above; δ in units of 2⁻⁵⁶:
+  test.each([
+    [-3, 0.5 - 2 ** -54], // below the midpoint ½ − 2·2⁻⁵⁶: the double below ½
+    [-2, 0.5], // the midpoint itself: ties to even, ½
+    [-1, 0.5],
+    [3, 0.5], // above ½ the midpoint is ½ + 4·2⁻⁵⁶
+    [5, 0.5 + 2 ** -53],
+  ])('δ = %d·2⁻⁵⁶: β = %d', (k, want) => {
+    const rays = new Float64Array([0.5, 0.25, 1, k * 2 ** -56, 0, -1]);
+    const h = createCastHits(1);
+    castRays(rays, { spheres: new Float64Array(0), triangles: new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]) }, h, {
+      triangleMethod: 'robust',
+    });
+    expect(h.beta[0]).toBe(want);
+    expect(h.gamma[0]).toBe(0.25);
+    const tr = traceTriangle(
+      { origin: { x: 0.5, y: 0.25, z: 1 }, direction: { x: k * 2 ** -56, y: 0, z: -1 } },
+      { a: { x: 0, y: 0, z: 0 }, b: { x: 1, y: 0, z: 0 }, c: { x: 0, y: 1, z: 0 } },
+      { method: 'robust' },
+    );
+    expect(tr.beta).toBe(want);
+  });
+});
+
 describe('hand-worked pixels', () => {
   // e = (0, 0, 5); unit sphere at the origin; the triangle a = (−4, −4, −3),
   // b = (8, −4, −3), c = (−4, 8, −3) in the plane z = −3, front towards +z, with
