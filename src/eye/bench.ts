@@ -6,7 +6,7 @@
 // stable + watertight float64 without shadows, timed in the same interleaved
 // rounds (src/bench/harness.ts).
 import { loadavg, cpus } from 'node:os';
-import type { CastSphereMethod, CastTriangleMethod, Precision } from '../math';
+import { castCombinations } from '../math';
 import { timeInterleaved, type Contestant } from '../bench/harness';
 import { HARD_CASES, PRESETS } from '../state/presets';
 import { defaultState } from '../state/state';
@@ -43,11 +43,7 @@ function sceneFor(id: string): EyeScene {
 const scene = sceneFor(sceneId);
 const size = large ? { width: LARGE_WIDTH, height: LARGE_HEIGHT } : {};
 
-const combos: [CastSphereMethod, CastTriangleMethod, Precision][] = [];
-for (const p of ['float64', 'float32'] as const)
-  for (const sm of ['stable', 'textbook', 'robust'] as const)
-    for (const tm of ['watertight', 'cramer', 'moller-trumbore', 'robust'] as const)
-      if (p === 'float64' || (sm !== 'robust' && tm !== 'robust')) combos.push([sm, tm, p]);
+const combos = castCombinations();
 
 interface Row {
   label: string;

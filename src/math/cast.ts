@@ -4,7 +4,8 @@
 // so there is no acceleration structure: every ray meets every primitive
 // (docs/architecture.md, "Model only what a scene needs").
 //
-// It runs the batch kernels (intersectSpheres/intersectTriangles), which test
+// It runs the batch kernels (intersectSpheres/intersectTriangles, from the
+// registry: an unknown method or precision is their RangeError), which test
 // ray k against primitive k, so each primitive is laid out once per ray in
 // scratch (by doubling copies: a memmove, not a loop) and kept there while the
 // scene stays the same — a drag of e or d casts new rays against the same
@@ -12,25 +13,25 @@
 // nearest hit is the one traceSphere/traceTriangle would report.
 //
 // β and γ are the method's own numbers, the values its trace shows: for each
-// ray whose nearest hit is a triangle, the method's core runs on that ray alone
-// with a steps object (n = 1), the call traceTriangle makes. Only triangle
-// pixels pay for it; the kernels stay the fast path for the rest. Measured per
-// triangle pixel: ~0.05–0.2 µs (cramer … watertight, float32 included; a
-// traceTriangle call costs 0.2–1 µs) and ~14 µs for robust, whose steps path
-// computes exact's correctly rounded β and γ in BigInt (robustTriangle.ts) —
-// src/eye/bench.ts reports what that costs an image.
+// ray whose nearest hit is a triangle, the method's kernel runs on that ray
+// alone with a steps object (n = 1), the call traceTriangle makes. Only
+// triangle pixels pay for it; the batch kernels stay the fast path for the
+// rest. Measured per triangle pixel: ~0.05–0.2 µs for cramer … watertight
+// (float32 too; a whole traceTriangle call costs 0.2–1 µs). robust's steps
+// path computes exact's correctly rounded β, γ in BigInt (~14 µs: 100 ms for
+// an image the triangle fills), so for robust the same doubles are certified
+// without BigInt first (exactBarycentrics, below), robust's own path taking
+// the rest. src/eye/bench.ts reports what each costs an image.
 
 import { intersectSpheres, intersectTriangles, type SphereBatchOptions, type TriangleBatchOptions } from './batch';
-import { createTriangleTrace, TRIANGLE_CORES, TRIANGLE_CORES_32, type TriangleCore } from './trace';
+import { hasPrecision, kernelOf, methodsOf, PRECISIONS, type TriangleKernel } from './registry';
+import { createTriangleTrace } from './trace';
 import type { Precision, SphereMethod, TriangleMethod, TriangleSteps } from './types';
 import { resolveRange } from './validate';
 
 /** The methods castRays can cast with: those with a batch kernel (exact has none). */
 export type CastSphereMethod = Exclude<SphereMethod, 'exact'>;
 export type CastTriangleMethod = Exclude<TriangleMethod, 'exact'>;
-
-const CAST_SPHERE_METHODS: readonly CastSphereMethod[] = ['textbook', 'stable', 'robust'];
-const CAST_TRIANGLE_METHODS: readonly CastTriangleMethod[] = ['cramer', 'moller-trumbore', 'watertight', 'robust'];
 
 /** A scene as packed arrays: 4 numbers per sphere, 9 per triangle. */
 export interface CastScene {
@@ -142,20 +143,28 @@ function layOut(
   return buf;
 }
 
-function checkMethods(sphereMethod: string, triangleMethod: string, precision: string): void {
-  if (!CAST_SPHERE_METHODS.includes(sphereMethod as CastSphereMethod))
-    throw new RangeError(
-      `castRays: sphereMethod must be one of ${CAST_SPHERE_METHODS.join(', ')} (got '${sphereMethod}')`,
-    );
-  if (!CAST_TRIANGLE_METHODS.includes(triangleMethod as CastTriangleMethod))
-    throw new RangeError(
-      `castRays: triangleMethod must be one of ${CAST_TRIANGLE_METHODS.join(', ')} (got '${triangleMethod}')`,
-    );
-  if (precision !== 'float64' && precision !== 'float32')
-    throw new RangeError(`castRays: precision must be float64 or float32 (got '${precision}')`);
-  // robust's point is exactness: it has no float32 kernel (batch.ts), so asking for one is a programming error.
-  if (precision === 'float32' && (sphereMethod === 'robust' || triangleMethod === 'robust'))
-    throw new RangeError("castRays: method 'robust' has no float32 kernel (use float64)");
+/**
+ * Every sphere method × triangle method × precision castRays can cast with
+ * (both with a batch kernel in that precision), float64 first, from the registry.
+ */
+export function castCombinations(): [CastSphereMethod, CastTriangleMethod, Precision][] {
+  const out: [CastSphereMethod, CastTriangleMethod, Precision][] = [];
+  for (const p of PRECISIONS)
+    for (const sm of methodsOf('sphere', { batch: true }))
+      for (const tm of methodsOf('triangle', { batch: true }))
+        if (hasPrecision('sphere', sm, p) && hasPrecision('triangle', tm, p))
+          out.push([sm as CastSphereMethod, tm as CastTriangleMethod, p]);
+  return out;
+}
+
+/**
+ * The kernels castRays runs (the registry's lookup, registry.ts): an unknown
+ * method or precision, exact (no batch kernel), or robust in float32 throws a
+ * RangeError naming the choices.
+ */
+function checkMethods(sphereMethod: string, triangleMethod: string, precision: string): TriangleKernel {
+  kernelOf('sphere', sphereMethod, precision, true);
+  return kernelOf('triangle', triangleMethod, precision, true);
 }
 
 /**
@@ -169,7 +178,7 @@ export function castRays(rays: Float64Array, scene: CastScene, hits: CastHits, o
   const sphereMethod = options.sphereMethod ?? 'stable';
   const triangleMethod = options.triangleMethod ?? 'watertight';
   const precision = options.precision ?? 'float64';
-  checkMethods(sphereMethod, triangleMethod, precision);
+  const triangleKernel = checkMethods(sphereMethod, triangleMethod, precision);
   const s = options.scratch ?? shared;
   const n = Math.max(
     0,
@@ -224,16 +233,9 @@ export function castRays(rays: Float64Array, scene: CastScene, hits: CastHits, o
 
   let count = 0;
   for (let k = 0; k < n; k++) count += prim[k] >= 0 ? 1 : 0;
-  if (options.barycentrics !== false && nT > 0) fillBarycentrics(rays, scene.triangles, nS, n, hits, s, options);
+  if (options.barycentrics !== false && nT > 0)
+    fillBarycentrics(rays, scene.triangles, nS, n, hits, s, options, triangleKernel);
   return count;
-}
-
-/** The float64 and float32 implementations of each triangle method (trace.ts's tables). */
-function triangleCore(method: CastTriangleMethod, precision: Precision): TriangleCore {
-  const core = (precision === 'float32' ? TRIANGLE_CORES_32 : TRIANGLE_CORES)[method];
-  // checkMethods let through only methods with a kernel, and each has a core.
-  if (core === undefined) throw new RangeError(`castRays: no ${precision} core for '${method}'`);
-  return core;
 }
 
 /**
@@ -250,8 +252,8 @@ function fillBarycentrics(
   hits: CastHits,
   s: CastScratch,
   options: CastOptions,
+  core: TriangleKernel,
 ): void {
-  const core = triangleCore(options.triangleMethod ?? 'watertight', options.precision ?? 'float64');
   // β and γ do not depend on the range (every method computes them before it decides),
   // but the call is the trace's: [tMin, tMax] resolved as it resolves them.
   if (!resolveRange(options.tMin, options.tMax, range)) return;

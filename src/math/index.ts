@@ -57,6 +57,7 @@ export { computeSlips, createSlips } from './slips';
 export type { Slips } from './slips';
 export {
   castRays,
+  castCombinations,
   createCastHits,
   createCastScratch,
   type CastHits,

@@ -2,12 +2,11 @@
 // shadow rays and acne, bad input.
 import { describe, expect, test } from 'vitest';
 import {
+  castCombinations,
   castRays,
   createCastHits,
   traceSphere,
   traceTriangle,
-  type CastSphereMethod,
-  type CastTriangleMethod,
   type Precision,
 } from '../../src/math';
 import { cameraBasis, createCamera, fillPixelRays, fovToFit, pixelOf, sceneMiddle } from '../../src/eye/camera';
@@ -40,11 +39,7 @@ function sceneOf(id: string): EyeScene {
 
 const rgb = (px: Uint8ClampedArray, k: number) => [px[4 * k], px[4 * k + 1], px[4 * k + 2], px[4 * k + 3]];
 
-const ALL: [CastSphereMethod, CastTriangleMethod, Precision][] = [];
-for (const p of ['float64', 'float32'] as const)
-  for (const sm of ['textbook', 'stable', 'robust'] as const)
-    for (const tm of ['cramer', 'moller-trumbore', 'watertight', 'robust'] as const)
-      if (p === 'float64' || (sm !== 'robust' && tm !== 'robust')) ALL.push([sm, tm, p]);
+const ALL = castCombinations();
 
 describe('verdicts and counts', { timeout: 120_000 }, () => {
   test('each pixel shows what castRays finds on its ray; the counts add up', () => {

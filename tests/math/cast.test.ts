@@ -3,6 +3,7 @@
 // precision with a kernel; hand-worked pixels; bad input never hits.
 import { describe, expect, test } from 'vitest';
 import {
+  castCombinations,
   castRays,
   createCastHits,
   createCastScratch,
@@ -13,9 +14,6 @@ import {
   type CastHits,
   type CastOptions,
   type CastScene,
-  type CastSphereMethod,
-  type CastTriangleMethod,
-  type Precision,
 } from '../../src/math';
 import { robustBarycentricCount } from '../../src/math/cast';
 import { cameraBasis, createCamera, fillPixelRays, sceneMiddle } from '../../src/eye/camera';
@@ -24,11 +22,7 @@ import { defaultState } from '../../src/state/state';
 import { show } from './helpers';
 
 /** Every method × precision that has a batch kernel (robust has no float32 one). */
-const COMBOS: [CastSphereMethod, CastTriangleMethod, Precision][] = [];
-for (const p of ['float64', 'float32'] as const)
-  for (const sm of ['textbook', 'stable', 'robust'] as const)
-    for (const tm of ['cramer', 'moller-trumbore', 'watertight', 'robust'] as const)
-      if (p === 'float64' || (sm !== 'robust' && tm !== 'robust')) COMBOS.push([sm, tm, p]);
+const COMBOS = castCombinations();
 
 const sTrace = createSphereTrace();
 const tTrace = createTriangleTrace();
