@@ -8,7 +8,7 @@
 import { loadavg, cpus } from 'node:os';
 import { castCombinations } from '../math';
 import { timeInterleaved, type Contestant } from '../bench/harness';
-import { HARD_CASES, PRESETS } from '../state/presets';
+import { applyPreset, HARD_CASES, PRESETS } from '../state/presets';
 import { defaultState } from '../state/state';
 import { LARGE_HEIGHT, LARGE_WIDTH } from './camera';
 import { createEyeImage, createEyeScratch, renderEye, type EyeOptions, type EyeScene } from './render';
@@ -21,29 +21,22 @@ const rounds = Number(arg('rounds') ?? 15);
 /** Only rows whose label contains this (the reference row is always timed). */
 const only = arg('only');
 
+/** The default scene, or a preset's or hard case's (its ray and primitives only): the state holds an EyeScene's fields. */
 function sceneFor(id: string): EyeScene {
   const s = defaultState();
-  const base: EyeScene = { e: s.e, d: s.d, center: s.center, radius: s.radius, a: s.a, b: s.b, c: s.c };
-  if (id === 'default') return base;
+  if (id === 'default') return s;
   const p = [...PRESETS, ...HARD_CASES].find((x) => x.id === id);
   if (!p) throw new RangeError(`unknown scene '${id}' (default, or a preset id)`);
-  const v = (a: readonly number[]) => ({ x: a[0], y: a[1], z: a[2] });
-  return {
-    ...base,
-    e: v(p.e),
-    d: v(p.d),
-    center: p.center ? v(p.center) : base.center,
-    radius: p.radius ?? base.radius,
-    a: p.a ? v(p.a) : base.a,
-    b: p.b ? v(p.b) : base.b,
-    c: p.c ? v(p.c) : base.c,
-  };
+  applyPreset(s, p);
+  return s;
 }
 
 const scene = sceneFor(sceneId);
 const size = large ? { width: LARGE_WIDTH, height: LARGE_HEIGHT } : {};
 
-const combos = castCombinations();
+// The reference first: stable + watertight (the defaults) in float64.
+const isRef = (c: readonly string[]) => c[0] === 'stable' && c[1] === 'watertight' && c[2] === 'float64';
+const combos = castCombinations().sort((x, y) => Number(isRef(y)) - Number(isRef(x)));
 
 interface Row {
   label: string;

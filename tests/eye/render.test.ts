@@ -1,40 +1,23 @@
 // The eye's image: verdicts per pixel, shading, wrong pixels against robust,
 // shadow rays and acne, bad input.
 import { describe, expect, test } from 'vitest';
-import {
-  castCombinations,
-  castRays,
-  createCastHits,
-  traceSphere,
-  traceTriangle,
-  type Precision,
-} from '../../src/math';
+import { castCombinations, castRays, createCastHits, traceSphere, traceTriangle, type Precision } from '../../src/math';
 import { cameraBasis, createCamera, fillPixelRays, fovToFit, pixelOf, sceneMiddle } from '../../src/eye/camera';
 import { createEyeImage, renderEye, type EyeOptions, type EyeScene } from '../../src/eye/render';
-import { HARD_CASES, PRESETS } from '../../src/state/presets';
+import { applyPreset, HARD_CASES, PRESETS } from '../../src/state/presets';
 import { defaultState } from '../../src/state/state';
 
 const v = (x: number, y: number, z: number) => ({ x, y, z });
-const V = (a: readonly number[]) => v(a[0], a[1], a[2]);
 
-function defaultScene(): EyeScene {
-  const s = defaultState();
-  return { e: s.e, d: s.d, center: s.center, radius: s.radius, a: s.a, b: s.b, c: s.c };
-}
-
-/** A preset or hard case as a scene (the default triangle where the preset gives none). */
+/** The state holds an EyeScene's fields: the default scene, or a preset's (its ray and primitives). */
+const defaultScene = (): EyeScene => defaultState();
 function sceneOf(id: string): EyeScene {
-  const p = [...PRESETS, ...HARD_CASES].find((x) => x.id === id)!;
-  const s = defaultScene();
-  return {
-    e: V(p.e),
-    d: V(p.d),
-    center: p.center ? V(p.center) : s.center,
-    radius: p.radius ?? s.radius,
-    a: p.a ? V(p.a) : s.a,
-    b: p.b ? V(p.b) : s.b,
-    c: p.c ? V(p.c) : s.c,
-  };
+  const s = defaultState();
+  applyPreset(
+    s,
+    [...PRESETS, ...HARD_CASES].find((x) => x.id === id)!,
+  );
+  return s;
 }
 
 const rgb = (px: Uint8ClampedArray, k: number) => [px[4 * k], px[4 * k + 1], px[4 * k + 2], px[4 * k + 3]];
