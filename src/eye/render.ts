@@ -124,8 +124,12 @@ export interface EyeScratch {
   shadowHits: CastHits;
   /** For each shadow ray, its pixel. */
   shadowPixel: Int32Array;
-  /** Per pixel: 0 no shadow ray, 1 a shadow ray whose self-hit is impossible, 2 one whose self-hit may be real. */
+  /** Per pixel: NO_SHADOW_RAY, SELF_HIT_IMPOSSIBLE (exactly, the ray cannot meet the surface it leaves) or SELF_HIT_POSSIBLE. */
   shadowKind: Uint8Array;
+  /** One hit point, for sphereSurfacePoint. */
+  hit: Float64Array;
+  /** A 32-bit view of the image's pixels, for the background fill. */
+  words: Uint32Array | null;
   /** Per pixel: the Lambert factor n·l (sphere) for the shading after the shadow cast. */
   lambert: Float32Array;
   scene: CastScene;
@@ -147,6 +151,8 @@ export function createEyeScratch(): EyeScratch {
     shadowPixel: new Int32Array(0),
     shadowKind: new Uint8Array(0),
     lambert: new Float32Array(0),
+    hit: new Float64Array(3),
+    words: null,
     scene: { spheres: new Float64Array(4), triangles: new Float64Array(9) },
     cast: createCastScratch(),
     castOptions: {},
@@ -206,13 +212,9 @@ export function createEyeImage(): EyeImage {
 
 const shared = createEyeScratch();
 
-function put(px: Uint8ClampedArray, k: number, rgb: number[], f: number): void {
-  const o = 4 * k;
-  px[o] = rgb[0] * f;
-  px[o + 1] = rgb[1] * f;
-  px[o + 2] = rgb[2] * f;
-  px[o + 3] = 255;
-}
+const NO_SHADOW_RAY = 0;
+const SELF_HIT_IMPOSSIBLE = 1;
+const SELF_HIT_POSSIBLE = 2;
 
 /**
  * Renders the eye's image of the scene into `out` (its pixels reused when the
@@ -231,6 +233,7 @@ export function renderEye(
   const precision = options.precision ?? 'float64';
   const f32 = precision === 'float32';
   const r = f32 ? Math.fround : id;
+  // (r only outside the pixel loop; inside it the two precisions are written out.)
   const { e, center, a, b, c } = scene;
   const target = options.target ?? sceneMiddle(center, a, b, c, s.middle);
   const cam = cameraBasis(s.cam, e, target, options);
@@ -306,26 +309,35 @@ export function renderEye(
     kind = s.shadowKind,
     lam = s.lambert,
     sr = s.shadowRays,
-    sIdx = s.shadowPixel;
+    sIdx = s.shadowPixel,
+    hp = s.hit;
   const pt = s.point;
+  // Every pixel starts as background (one 32-bit fill); hits are drawn over it.
+  backgroundFill(s, px);
   let m = 0;
   for (let k = 0; k < n; k++) {
-    kind[k] = 0;
+    kind[k] = NO_SHADOW_RAY;
     const q = prim[k];
-    if (q < 0) {
-      counts.background++;
-      put(px, k, BACKGROUND, 1);
-      continue;
-    }
+    if (q < 0) continue;
     const i = 6 * k;
-    const dx = r(rays[i + 3]),
-      dy = r(rays[i + 4]),
-      dz = r(rays[i + 5]);
     const tk = t[k];
     // The hit point as computed in the precision in use: p = e + t·d.
-    const hx = r(ex + r(tk * dx)),
-      hy = r(ey + r(tk * dy)),
-      hz = r(ez + r(tk * dz));
+    let dx = rays[i + 3],
+      dy = rays[i + 4],
+      dz = rays[i + 5];
+    let hx: number, hy: number, hz: number;
+    if (f32) {
+      dx = Math.fround(dx);
+      dy = Math.fround(dy);
+      dz = Math.fround(dz);
+      hx = Math.fround(ex + Math.fround(tk * dx));
+      hy = Math.fround(ey + Math.fround(tk * dy));
+      hz = Math.fround(ez + Math.fround(tk * dz));
+    } else {
+      hx = ex + tk * dx;
+      hy = ey + tk * dy;
+      hz = ez + tk * dz;
+    }
     let nx: number, ny: number, nz: number;
     if (q === 0) {
       counts.sphere++;
@@ -350,19 +362,23 @@ export function renderEye(
       lz = L.z - hz;
     const nl = nx * lx + ny * ly + nz * lz;
     const facing = nl > 0;
-    if (q === 0) lam[k] = facing ? nl / (Math.hypot(nx, ny, nz) * Math.hypot(lx, ly, lz)) : 0;
+    // Lambert's n·l̂ for the sphere (n·l over |n||l|: n is unit only to rounding).
+    lam[k] = q === 0 && facing ? nl / Math.sqrt((nx * nx + ny * ny + nz * nz) * (lx * lx + ly * ly + lz * lz)) : 0;
     if (shadows === 'off' || !facing) {
-      shade(px, k, q, beta[k], gamma[k], facing || shadows === 'off' ? 1 : 0, lam[k], shadows !== 'off');
+      shade(px, k, q, beta, gamma, lam, facing || shadows === 'off', shadows !== 'off');
       continue;
     }
     // A shadow ray towards the light, d = L − origin (the light at t = 1).
     const j = 6 * m;
     if (shadows === 'offset') {
-      if (q === 0) sphereSurfacePoint(hx, hy, hz, cx, cy, cz, R, precision, pt);
-      else triangleSurfacePoint(beta[k], gamma[k], tr, 0, precision, pt);
+      if (q === 0) {
+        hp[0] = hx;
+        hp[1] = hy;
+        hp[2] = hz;
+        sphereSurfacePoint(hp, 0, sp, 0, precision, pt);
+      } else triangleSurfacePoint(beta, gamma, k, tr, 0, precision, pt);
       // Leave on the lit side: along the normal oriented towards the light.
-      const sgn = pt.nx * lx + pt.ny * ly + pt.nz * lz >= 0 ? 1 : -1;
-      offsetOrigin(pt, sgn * pt.nx, sgn * pt.ny, sgn * pt.nz, precision, sr, j);
+      offsetOrigin(pt, pt.nx * lx + pt.ny * ly + pt.nz * lz >= 0 ? 1 : -1, precision, sr, j);
     } else {
       sr[j] = hx;
       sr[j + 1] = hy;
@@ -375,9 +391,10 @@ export function renderEye(
     // Exact arithmetic cannot self-hit leaving a flat triangle, or a sphere's outside,
     // towards the light; nor its inside towards a light inside it. From the inside
     // towards a light outside, the far wall is a real shadow.
-    kind[k] = q === 0 && !outer && !lightInside ? 2 : 1;
+    kind[k] = q === 0 && !outer && !lightInside ? SELF_HIT_POSSIBLE : SELF_HIT_IMPOSSIBLE;
     m++;
   }
+  counts.background = n - counts.sphere - counts.triangle;
 
   if (m > 0) {
     o.tMin = shadows === 'epsilon' ? SHADOW_EPSILON : 0;
@@ -396,9 +413,9 @@ export function renderEye(
       const blocked = blocker >= 0;
       if (blocked) {
         counts.shadowed++;
-        if (blocker === q && kind[k] === 1) counts.acne++;
+        if (blocker === q && kind[k] === SELF_HIT_IMPOSSIBLE) counts.acne++;
       }
-      shade(px, k, q, beta[k], gamma[k], blocked ? 0 : 1, lam[k], true);
+      shade(px, k, q, beta, gamma, lam, !blocked, true);
     }
   }
 
@@ -406,31 +423,54 @@ export function renderEye(
   return out;
 }
 
-/** Writes pixel k: the sphere Lambert-shaded, the triangle by (α, β, γ); lit = 0 is in shadow (or facing away). */
+/**
+ * Writes pixel k: the sphere Lambert-shaded (lam[k] = n·l̂), the triangle by
+ * (α, β, γ) from betas[k], gammas[k]; lit false is in shadow (or facing away).
+ * Arrays and flags in, no doubles: a call passing doubles boxes each one.
+ */
 function shade(
   px: Uint8ClampedArray,
   k: number,
   q: number,
-  beta: number,
-  gamma: number,
-  lit: number,
-  lambert: number,
+  betas: Float64Array,
+  gammas: Float64Array,
+  lam: Float32Array,
+  lit: boolean,
   lighting: boolean,
 ): void {
+  const o = 4 * k;
   if (q === 0) {
-    put(px, k, SPHERE, AMBIENT + (1 - AMBIENT) * lambert * lit);
+    const f = lit ? AMBIENT + (1 - AMBIENT) * lam[k] : AMBIENT;
+    px[o] = SPHERE[0] * f;
+    px[o + 1] = SPHERE[1] * f;
+    px[o + 2] = SPHERE[2] * f;
+    px[o + 3] = 255;
     return;
   }
-  // α, β, γ clamped to [0, 1] for colour only (an edge hit can compute −0 or 1 + ulp).
+  // α, β, γ clamped to [0, 1] for colour only (an edge hit can compute 1 + ulp).
+  const beta = betas[k],
+    gamma = gammas[k];
   const B = beta > 0 ? (beta < 1 ? beta : 1) : 0;
   const G = gamma > 0 ? (gamma < 1 ? gamma : 1) : 0;
   const A = 1 - B - G > 0 ? 1 - B - G : 0;
-  const f = lighting && lit === 0 ? TRIANGLE_DARK : 1;
-  const o = 4 * k;
+  const f = lighting && !lit ? TRIANGLE_DARK : 1;
   px[o] = (A * ALPHA[0] + B * BETA[0] + G * GAMMA[0]) * f;
   px[o + 1] = (A * ALPHA[1] + B * BETA[1] + G * GAMMA[1]) * f;
   px[o + 2] = (A * ALPHA[2] + B * BETA[2] + G * GAMMA[2]) * f;
   px[o + 3] = 255;
+}
+
+/** The RGBA background as one 32-bit word, in this machine's byte order. */
+const LITTLE = new Uint8Array(new Uint16Array([1]).buffer)[0] === 1;
+const BG32 = LITTLE
+  ? ((255 << 24) | (BACKGROUND[2] << 16) | (BACKGROUND[1] << 8) | BACKGROUND[0]) >>> 0
+  : ((BACKGROUND[0] << 24) | (BACKGROUND[1] << 16) | (BACKGROUND[2] << 8) | 255) >>> 0;
+
+/** Fills the image with the background colour through a 32-bit view (kept while the buffer is the same). */
+function backgroundFill(s: EyeScratch, px: Uint8ClampedArray): void {
+  if (s.words === null || s.words.buffer !== px.buffer || s.words.length !== px.length >> 2)
+    s.words = new Uint32Array(px.buffer, px.byteOffset, px.length >> 2);
+  s.words.fill(BG32);
 }
 
 /**
@@ -467,7 +507,11 @@ function paintWrong(
   for (let k = 0; k < n; k++)
     if (mine[k] !== ref[k]) {
       wrong++;
-      put(px, k, WRONG, 1);
+      const o = 4 * k;
+      px[o] = WRONG[0];
+      px[o + 1] = WRONG[1];
+      px[o + 2] = WRONG[2];
+      px[o + 3] = 255;
     }
   return wrong;
 }

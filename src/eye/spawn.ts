@@ -63,7 +63,7 @@ export function createSurfacePoint(): SurfacePoint {
 const id = (x: number) => x;
 
 /**
- * The point p projected onto the sphere (c, R) in the precision in use,
+ * The point p (p[i..i + 3)) projected onto the sphere (c, R) (sphere[j..j + 4)) in the precision in use,
  * c + w with w = (p − c)·R/|p − c|, and its error bound:
  *   q = p − c exactly as computed; P = c + q·R/|q| is an exact point of the sphere.
  *   w̃ᵢ = fl(qᵢ·fl(R/fl(√fl(q·q)))) is within γ(5)|w̃ᵢ| of qᵢR/|q| (q·q: 3 roundings,
@@ -73,25 +73,23 @@ const id = (x: number) => x;
  * Writes nothing useful for p = c (no direction to project along): NaN.
  */
 export function sphereSurfacePoint(
-  px: number,
-  py: number,
-  pz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  R: number,
+  p: Float64Array,
+  i: number,
+  sphere: Float64Array,
+  j: number,
   precision: Precision,
   out: SurfacePoint,
 ): SurfacePoint {
+  // Arrays in, not doubles: a call passing doubles boxes each one unless inlined.
   const r = precision === 'float32' ? Math.fround : id;
   const u = unitRoundoff(precision);
-  cx = r(cx);
-  cy = r(cy);
-  cz = r(cz);
-  R = r(R);
-  const qx = r(r(px) - cx),
-    qy = r(r(py) - cy),
-    qz = r(r(pz) - cz);
+  const cx = r(sphere[j]),
+    cy = r(sphere[j + 1]),
+    cz = r(sphere[j + 2]),
+    R = r(sphere[j + 3]);
+  const qx = r(r(p[i]) - cx),
+    qy = r(r(p[i + 1]) - cy),
+    qz = r(r(p[i + 2]) - cz);
   const len = r(Math.sqrt(r(r(r(qx * qx) + r(qy * qy)) + r(qz * qz))));
   // len = 0: p is the centre; len = ∞ or NaN: no usable point. NaN propagates.
   const k = len > 0 && len < Infinity ? r(R / len) : NaN;
@@ -113,7 +111,7 @@ export function sphereSurfacePoint(
 }
 
 /**
- * The point α·a + β·b + γ·c of the triangle from the method's β, γ (α = 1 − β − γ),
+ * The point α·a + β·b + γ·c of the triangle (tri[j..j + 9)) from the method's β = betas[k], γ = gammas[k] (α = 1 − β − γ),
  * in the precision in use, and its error bound:
  *   α̃ = fl(fl(1 − β) − γ) is within γ(2)(1 + |β| + |γ|) of α' = 1 − β − γ, and
  *   P = α'a + βb + γc, weights summing to 1 exactly, lies on the triangle's plane.
@@ -123,14 +121,17 @@ export function sphereSurfacePoint(
  *   one more rounding in each γ covers evaluating the bound.
  */
 export function triangleSurfacePoint(
-  beta: number,
-  gamma: number,
+  betas: Float64Array,
+  gammas: Float64Array,
+  k: number,
   tri: Float64Array,
   j: number,
   precision: Precision,
   out: SurfacePoint,
 ): SurfacePoint {
   const r = precision === 'float32' ? Math.fround : id;
+  let beta = betas[k],
+    gamma = gammas[k];
   const u = unitRoundoff(precision);
   const ax = r(tri[j]),
     ay = r(tri[j + 1]),
@@ -217,21 +218,16 @@ export function nextFloat32(x: number, s: 1 | -1): number {
 
 /**
  * The shadow ray's origin for 'offset' (pbrt-v4's OffsetRayOrigin): the point
- * moved along the normal (nx, ny, nz, oriented to the side the ray leaves
- * towards) by δ = Σ|nᵢ|·errᵢ — past every point of the error box, so past the
+ * moved along its normal, turned to the side the ray leaves towards (side = ±1),
+ * by δ = Σ|nᵢ|·errᵢ — past every point of the error box, so past the
  * exact surface point the box holds — with each coordinate then rounded one
  * step further away (the sum's own rounding could otherwise bring it back).
  * In float32 the origin is a float32 value, as the float32 kernels read it.
  */
-export function offsetOrigin(
-  p: SurfacePoint,
-  nx: number,
-  ny: number,
-  nz: number,
-  precision: Precision,
-  out: Float64Array,
-  i: number,
-): void {
+export function offsetOrigin(p: SurfacePoint, side: 1 | -1, precision: Precision, out: Float64Array, i: number): void {
+  const nx = side * p.nx,
+    ny = side * p.ny,
+    nz = side * p.nz;
   const delta = Math.abs(nx) * p.errX + Math.abs(ny) * p.errY + Math.abs(nz) * p.errZ;
   const f32 = precision === 'float32';
   out[i] = away(p.x, delta * nx, f32);

@@ -85,7 +85,7 @@ describe('the hit point error bounds hold (exactly)', () => {
         // A point near the surface, as a hit point is: off by up to 10⁻⁴ R.
         const f = 1 + (rnd() - 0.5) * 2e-4;
         const p = [0, 1, 2].map((i) => r(c[i] + (dir[i] / l) * R * f));
-        sphereSurfacePoint(p[0], p[1], p[2], c[0], c[1], c[2], R, precision, sp);
+        sphereSurfacePoint(new Float64Array(p), 0, new Float64Array([...c, R]), 0, precision, sp);
         const [lo, hi] = boxDistance2([sp.x, sp.y, sp.z], [sp.errX, sp.errY, sp.errZ], c);
         const R2 = big(R) * big(R);
         if (!(lo <= R2 && R2 <= hi)) misses++;
@@ -112,7 +112,7 @@ describe('the hit point error bounds hold (exactly)', () => {
         for (let i = 0; i < 9; i++) tri[i] = r(off + (rnd() - 0.5) * s);
         const beta = r(rnd()),
           gamma = r(rnd() * (1 - beta));
-        triangleSurfacePoint(beta, gamma, tri, 0, precision, sp);
+        triangleSurfacePoint(new Float64Array([beta]), new Float64Array([gamma]), 0, tri, 0, precision, sp);
         // n = (b − a) × (c − a) exactly; the box meets the plane iff n·(corner − a) takes both signs (or 0).
         const A = [0, 1, 2].map((i) => big(tri[i])),
           B = [3, 4, 5].map((i) => big(tri[i])),
@@ -177,9 +177,9 @@ describe('surface-spawn family: the error-bounded offset never self-intersects, 
         precision,
       });
       if (selfHit(raw.hit, raw.t)) selfRaw++;
-      sphereSurfacePoint(e[0], e[1], e[2], c[0], c[1], c[2], R, precision, sp);
-      const s = out ? 1 : -1;
-      offsetOrigin(sp, s * sp.nx, s * sp.ny, s * sp.nz, precision, o, 0);
+      // Leaving outward: along +n; inward: along −n.
+      sphereSurfacePoint(fam.rays, 6 * k, fam.spheres, 4 * k, precision, sp);
+      offsetOrigin(sp, out ? 1 : -1, precision, o, 0);
       const off = traceSphere({ origin: { x: o[0], y: o[1], z: o[2] }, direction: dir }, sphere, { method, precision });
       if (selfHit(off.hit, off.t)) selfOffset++;
       // Inward the offset ray still finds the far side.
@@ -198,13 +198,13 @@ describe('the offset', () => {
     const p = createSurfacePoint();
     Object.assign(p, { x: 1, y: 2, z: -3, errX: 1e-15, errY: 2e-15, errZ: 0, nx: 0.6, ny: -0.8, nz: 0 });
     const o = new Float64Array(3);
-    offsetOrigin(p, 0.6, -0.8, 0, 'float64', o, 0);
+    offsetOrigin(p, 1, 'float64', o, 0);
     const delta = 0.6 * 1e-15 + 0.8 * 2e-15;
     expect(o[0]).toBe(nextDouble(1 + delta * 0.6, 1));
     expect(o[1]).toBe(nextDouble(2 - delta * 0.8, -1));
     expect(o[2]).toBe(-3);
     // float32: the origin is a float32 number, one float32 step beyond.
-    offsetOrigin(p, 0.6, -0.8, 0, 'float32', o, 0);
+    offsetOrigin(p, 1, 'float32', o, 0);
     expect(o[0]).toBe(1 + 2 ** -23);
     expect(o[1]).toBe(2 - 2 ** -23);
     expect(Math.fround(o[1])).toBe(o[1]);
