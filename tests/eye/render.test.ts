@@ -52,6 +52,7 @@ describe('verdicts and counts', { timeout: 120_000 }, () => {
     expect(img.pixels.length).toBe(4 * 36864);
     // Background pixels are the background colour, hit pixels are not.
     const bg = rgb(img.pixels, hits.primitive.indexOf(-1));
+    expect(bg).toEqual([228, 225, 218, 255]);
     for (let k = 0; k < 36864; k += 97) expect(rgb(img.pixels, k).join() === bg.join()).toBe(hits.primitive[k] === -1);
   });
 
