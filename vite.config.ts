@@ -6,7 +6,9 @@ import { contentSecurityPolicy, katexAtBuildTime, katexWoff2Only } from './build
 export default defineConfig({
   base: './',
   plugins: [katexAtBuildTime(), katexWoff2Only(), contentSecurityPolicy()],
-  worker: { format: 'es' },
+  // Classic (IIFE) workers: a module worker does not start from a blob URL under file:// (the
+  // single file's inline workers), a classic one does; the served page builds them the same way.
+  worker: { format: 'iife' },
   build: {
     target: 'es2022',
     sourcemap: true,

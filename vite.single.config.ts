@@ -15,7 +15,9 @@ export default defineConfig({
     viteSingleFile({ removeViteModuleLoader: true }),
     contentSecurityPolicy({ hashes: true }),
   ],
-  worker: { format: 'es' },
+  // Classic (IIFE) workers: a module worker does not start from a blob URL under file:// (the
+  // single file's inline workers), a classic one does; the served page builds them the same way.
+  worker: { format: 'iife' },
   build: {
     target: 'es2022',
     outDir: 'dist-single',

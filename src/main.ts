@@ -9,6 +9,7 @@ import './style.css';
 import { Announcer } from './panels/announce';
 import { HardCases, Presets, Settings, Values } from './panels/controls';
 import { CrackPanel } from './panels/crackPanel';
+import { EyePanel } from './panels/eyePanel';
 import { h } from './panels/dom';
 import { showFullValues } from './panels/number';
 import type { PageContext, Panel } from './panels/panel';
@@ -62,6 +63,7 @@ const sidePanels: Panel[] = [
   }),
   new SpherePanel(),
   new TrianglePanel(),
+  new EyePanel(page),
   new HardCases(page, reframe),
   new SlipsPanel(),
   new SpeedPanel(),

@@ -68,3 +68,5 @@ self.onmessage = (ev: MessageEvent) => {
     post({ type: 'error', message: String((err as Error)?.message ?? err) });
   }
 };
+// Alive and listening: the page's start watchdog waits for this (src/panels/workers.ts).
+post({ type: 'ready' });

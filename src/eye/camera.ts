@@ -87,6 +87,32 @@ export function sceneMiddle(center: Vec3, a: Vec3, b: Vec3, c: Vec3, out: Vec3):
   return out;
 }
 
+/** Which primitives an image shows (the page's `view`). */
+export type EyeShow = 'both' | 'sphere' | 'triangle';
+
+/** The triangle's centroid (to out) and its bounding radius about it: the largest distance to a vertex. */
+export function triangleCentroid(a: Vec3, b: Vec3, c: Vec3, out: Vec3): number {
+  out.x = (a.x + b.x + c.x) / 3;
+  out.y = (a.y + b.y + c.y) / 3;
+  out.z = (a.z + b.z + c.z) / 3;
+  return Math.max(
+    Math.hypot(a.x - out.x, a.y - out.y, a.z - out.z),
+    Math.hypot(b.x - out.x, b.y - out.y, b.z - out.z),
+    Math.hypot(c.x - out.x, c.y - out.y, c.z - out.z),
+  );
+}
+
+/** The middle of the shown primitives: the sphere's centre, the triangle's centroid, or sceneMiddle for both. */
+export function shownMiddle(scene: { center: Vec3; a: Vec3; b: Vec3; c: Vec3 }, show: EyeShow, out: Vec3): Vec3 {
+  if (show === 'sphere') {
+    out.x = scene.center.x;
+    out.y = scene.center.y;
+    out.z = scene.center.z;
+  } else if (show === 'triangle') triangleCentroid(scene.a, scene.b, scene.c, out);
+  else sceneMiddle(scene.center, scene.a, scene.b, scene.c, out);
+  return out;
+}
+
 function checkSize(name: string, v: number): number {
   if (!Number.isInteger(v) || v < 1 || v > 4096)
     throw new RangeError(`camera ${name} must be an integer in 1…4096 (got ${v})`);

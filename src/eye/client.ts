@@ -5,18 +5,22 @@
 // image drawn. Each image's buffer can be handed back (recycle) to travel with
 // the next request, so steady dragging allocates no image per frame.
 //
-// When no worker can start (the constructor throws, or the worker reports an
-// error before answering — e.g. a blocked blob URL), it falls back to calling
-// renderEye on the main thread, coalesced the same way, with the same answers.
+// When no worker can start — the constructor throws, the worker reports an
+// error before it said 'ready' (a blocked blob URL), or it has not said
+// 'ready' within startTimeoutMs (a worker that never runs: the watchdog) — it
+// falls back to calling renderEye on the main thread, coalesced the same way,
+// with the same answers, and says why (onFallback). A render the worker has
+// not answered within stallMs is reported (onError) while the client keeps
+// waiting for it: a slow or stuck worker is never a silent hang.
 
-import type { EyeRenderRequest, EyeRenderResult, EyeWorkerReply } from './protocol';
+import { WORKER_TIMEOUT_MS, type EyeRenderRequest, type EyeRenderResult, type EyeWorkerReply } from './protocol';
 import { createEyeImage, createEyeScratch, renderEye, type EyeOptions, type EyeScene } from './render';
 
 /** What the client needs of a Worker (a real one, or a test's fake). */
 export interface WorkerLike {
   postMessage(message: unknown, transfer: Transferable[]): void;
   onmessage: ((ev: MessageEvent) => void) | null;
-  onerror: ((ev: ErrorEvent | Event) => void) | null;
+  onerror: ((ev: ErrorEvent) => void) | null;
   terminate(): void;
 }
 
@@ -25,16 +29,22 @@ export interface EyeClientOptions {
   createWorker?: () => WorkerLike;
   /** Called with each image, newest request last. */
   onImage(result: EyeRenderResult): void;
-  /** Called when a request fails (a bad option: RangeError's message). */
+  /** Called when a request fails (a bad option: RangeError's message), or has gone unanswered for stallMs. */
   onError?(message: string, id: number): void;
+  /** Called once, when rendering moves to the main thread, with why. */
+  onFallback?(reason: string): void;
+  /** The worker must say 'ready' within this many ms, or the client falls back (default 5000). */
+  startTimeoutMs?: number;
+  /** A render unanswered this long is reported through onError (default 5000). */
+  stallMs?: number;
   /** How the main-thread fallback defers a render (default setTimeout 0), so pointer moves coalesce. */
   schedule?: (run: () => void) => void;
   now?: () => number;
 }
 
 export interface EyeClient {
-  /** Asks for an image of this scene; the objects are copied now, so the caller may mutate them after. */
-  request(scene: EyeScene, options: EyeOptions): void;
+  /** Asks for an image of this scene; the objects are copied now, so the caller may mutate them after. Returns the request's id (its image carries it). */
+  request(scene: EyeScene, options: EyeOptions): number;
   /** Hands a drawn image's buffer back, to be drawn into again. */
   recycle(pixels: ArrayBuffer): void;
   /** 'worker', or 'main-thread' once no worker could start. */
@@ -103,17 +113,33 @@ export function createEyeClient(opts: EyeClientOptions): EyeClient {
     slotB = createSlot();
   let inFlight: EyeRenderRequest | null = null;
   let waiting: EyeRenderRequest | null = null;
-  let answered = false;
+  /** The worker said 'ready' (or answered): it runs. */
+  let started = false;
+  let sentAt = 0;
+  /** The request in flight was reported as stalled. */
+  let stallReported = false;
+  let watch: ReturnType<typeof setInterval> | null = null;
+  let startTimer: ReturnType<typeof setTimeout> | null = null;
+  const stallMs = opts.stallMs ?? WORKER_TIMEOUT_MS;
   const spare: ArrayBuffer[] = [];
   // Main-thread fallback state.
   let mainScheduled = false;
   const image = createEyeImage();
   const scratch = createEyeScratch();
 
-  function fallBack(): void {
+  function stopTimers(): void {
+    if (watch !== null) clearInterval(watch);
+    if (startTimer !== null) clearTimeout(startTimer);
+    watch = startTimer = null;
+  }
+
+  function fallBack(reason: string): void {
+    if (mode === 'main-thread') return;
     if (worker !== null) worker.terminate();
     worker = null;
     mode = 'main-thread';
+    stopTimers();
+    opts.onFallback?.(reason);
     // Whatever was in flight is redone here, unless something newer waits.
     if (inFlight !== null && waiting === null) waiting = inFlight;
     inFlight = null;
@@ -130,13 +156,44 @@ export function createEyeClient(opts: EyeClientOptions): EyeClient {
     try {
       worker.postMessage(req, buf !== undefined ? [buf] : []);
       req.pixels = undefined;
-    } catch {
-      fallBack();
+    } catch (err) {
+      fallBack(`the eye's worker could not take a request (${String((err as Error)?.message ?? err)})`);
+      return;
+    }
+    sentAt = now();
+    stallReported = false;
+    // One watch timer while a request is in flight (not one per request).
+    if (watch === null && started) watch = setInterval(checkStall, Math.min(1000, stallMs / 2));
+  }
+
+  function checkStall(): void {
+    if (inFlight === null) {
+      if (watch !== null) clearInterval(watch);
+      watch = null;
+    } else if (!stallReported && now() - sentAt >= stallMs) {
+      stallReported = true;
+      opts.onError?.(
+        `the eye's worker has not answered for ${Math.round(stallMs / 1000)} s; waiting for it`,
+        inFlight.id,
+      );
+    }
+  }
+
+  function onStart(): void {
+    if (started) return;
+    started = true;
+    if (startTimer !== null) clearTimeout(startTimer);
+    startTimer = null;
+    if (inFlight !== null && watch === null) {
+      // The request sent before 'ready' is timed from now: the start had its own watchdog.
+      sentAt = now();
+      watch = setInterval(checkStall, Math.min(1000, stallMs / 2));
     }
   }
 
   function onReply(m: EyeWorkerReply): void {
-    answered = true;
+    onStart();
+    if (m.type === 'ready') return;
     if (inFlight === null || m.id !== inFlight.id) {
       // A reply to a request this client no longer waits for: keep its buffer.
       if (m.type !== 'error' && m.pixels) spare.push(m.pixels);
@@ -188,22 +245,29 @@ export function createEyeClient(opts: EyeClientOptions): EyeClient {
     try {
       const w = opts.createWorker();
       w.onmessage = (ev) => onReply(ev.data as EyeWorkerReply);
-      // An error before any answer: the worker never started (blocked URL, syntax error); fall back.
-      // After answers, an error is a failed render of the in-flight request, reported and skipped.
-      w.onerror = () => {
-        if (!answered) fallBack();
+      // An error before 'ready': the worker never started (blocked URL, syntax error); fall back.
+      // After it, an error is a failed render of the in-flight request, reported and skipped.
+      w.onerror = (ev) => {
+        const what = (ev as ErrorEvent)?.message;
+        if (!started) fallBack(`the eye's worker failed to start${what ? ` (${what})` : ''}`);
         else if (inFlight !== null) {
           const id = inFlight.id;
           inFlight = null;
-          opts.onError?.('the eye worker failed', id);
+          opts.onError?.(`the eye's worker failed${what ? `: ${what}` : ''}`, id);
           send();
         }
       };
       worker = w;
       mode = 'worker';
-    } catch {
+      const startMs = opts.startTimeoutMs ?? WORKER_TIMEOUT_MS;
+      startTimer = setTimeout(() => {
+        startTimer = null;
+        if (!started) fallBack(`the eye's worker did not start within ${Math.round(startMs / 1000)} s`);
+      }, startMs);
+    } catch (err) {
       worker = null;
       mode = 'main-thread';
+      opts.onFallback?.(`no worker could start (${String((err as Error)?.message ?? err)})`);
     }
   }
 
@@ -216,6 +280,7 @@ export function createEyeClient(opts: EyeClientOptions): EyeClient {
       waiting = slot;
       if (mode === 'worker') send();
       else kickMain();
+      return slot.id;
     },
     recycle(pixels) {
       if (pixels.byteLength > 0 && spare.length < 2) spare.push(pixels);
@@ -224,6 +289,7 @@ export function createEyeClient(opts: EyeClientOptions): EyeClient {
       return mode;
     },
     dispose() {
+      stopTimers();
       worker?.terminate();
       worker = null;
       waiting = null;

@@ -4,10 +4,19 @@
 // with the next request to be drawn into again, so steady dragging allocates
 // no image per frame. At most one request is in flight from the client
 // (client.ts); the worker also keeps only the newest of any that queue up
-// (server.ts) and answers the others with 'dropped'.
+// (server.ts) and answers the others with 'dropped'. The worker says 'ready'
+// once its script has run, so the page can tell a worker that never started
+// (a blocked blob URL, a script error) from one that is busy (client.ts's watchdog).
 
 import type { Vec3 } from '../math';
 import type { EyeCounts, EyeOptions, EyeScene } from './render';
+
+/**
+ * How long a worker may take to say 'ready', and a render to be answered,
+ * before the page says so: issue 10 asks that any worker failure show within
+ * 5 s. A cold worker starts in well under a second; a render takes milliseconds.
+ */
+export const WORKER_TIMEOUT_MS = 5000;
 
 /** main → worker: render this. */
 export interface EyeRenderRequest {
@@ -50,4 +59,9 @@ export interface EyeRenderError {
   message: string;
 }
 
-export type EyeWorkerReply = EyeRenderResult | EyeRenderDropped | EyeRenderError;
+/** worker → main, once, when the worker's script has run and it listens. */
+export interface EyeWorkerReady {
+  type: 'ready';
+}
+
+export type EyeWorkerReply = EyeRenderResult | EyeRenderDropped | EyeRenderError | EyeWorkerReady;

@@ -25,15 +25,16 @@ import {
   type Precision,
   type Vec3,
 } from '../math';
-import { cameraBasis, createCamera, fillPixelRays, pixelOf, sceneMiddle, type Camera } from './camera';
+import { cameraBasis, createCamera, fillPixelRays, pixelOf, shownMiddle, type Camera, type EyeShow } from './camera';
+import { ALPHA, AMBIENT, BACKGROUND, BETA, GAMMA, SPHERE, TRIANGLE_DARK, WRONG } from './palette';
 import {
   createSurfacePoint,
   offsetOrigin,
   SHADOW_EPSILON,
-  SPAWN_MODES,
+  SHADOW_MODES,
   sphereSurfacePoint,
   triangleSurfacePoint,
-  type SpawnMode,
+  type ShadowMode,
 } from './spawn';
 
 /** The scene as the page's state holds it. */
@@ -48,8 +49,7 @@ export interface EyeScene {
   c: Vec3;
 }
 
-export type ShadowMode = 'off' | SpawnMode;
-export const SHADOW_MODES: readonly ShadowMode[] = ['off', ...SPAWN_MODES];
+export { SHADOW_MODES, type ShadowMode } from './spawn';
 
 export interface EyeOptions {
   sphereMethod?: CastSphereMethod;
@@ -64,8 +64,13 @@ export interface EyeOptions {
   height?: number;
   /** Vertical field of view in degrees (default 50). */
   fovDeg?: number;
-  /** Where the camera looks (default: the middle of the scene). */
+  /** Where the camera looks (default: the middle of the shown primitives, shownMiddle). */
   target?: Vec3;
+  /**
+   * Which primitives are cast (default both), as the page's `view` shows them:
+   * a hidden one is not in the image, casts no shadow and is not in the wrong-pixel reference.
+   */
+  show?: EyeShow;
   /** Paint and count the pixels whose verdict differs from robust's. */
   wrongPixels?: boolean;
   /** Shadow rays and how they leave the surface (default 'off'). */
@@ -100,20 +105,6 @@ export interface EyeImage {
   /** The light used. */
   light: Vec3;
 }
-
-// Colours (the page's Okabe–Ito palette, src/scene/view.ts): the sphere blue,
-// α vermilion, β sky blue, γ bluish green; magenta is in no shading, so a wrong
-// pixel cannot be mistaken for one.
-const BACKGROUND = [228, 225, 218];
-const SPHERE = [40, 140, 210];
-const ALPHA = [0xd5, 0x5e, 0x00];
-const BETA = [0x56, 0xb4, 0xe9];
-const GAMMA = [0x00, 0x9e, 0x73];
-const WRONG = [255, 0, 255];
-/** Light that reaches every surface (so unlit and shadowed parts keep their shape). */
-const AMBIENT = 0.25;
-/** The triangle's brightness in shadow or facing away from the light (it is not Lambert-shaded: its colours are β and γ). */
-const TRIANGLE_DARK = 0.4;
 
 export interface EyeScratch {
   cam: Camera;
@@ -235,7 +226,11 @@ export function renderEye(
   const r = f32 ? Math.fround : id;
   // (r only outside the pixel loop; inside it the two precisions are written out.)
   const { e, center, a, b, c } = scene;
-  const target = options.target ?? sceneMiddle(center, a, b, c, s.middle);
+  const show = options.show ?? 'both';
+  if (show !== 'both' && show !== 'sphere' && show !== 'triangle')
+    throw new RangeError(`show must be one of both, sphere, triangle (got ${String(show)})`);
+  const middle = shownMiddle(scene, show, s.middle);
+  const target = options.target ?? middle;
   const cam = cameraBasis(s.cam, e, target, options);
   const W = cam.width,
     H = cam.height,
@@ -245,7 +240,7 @@ export function renderEye(
   out.width = W;
   out.height = H;
   out.explainedPixel = pixelOf(cam, scene.d);
-  const L = options.light ?? defaultLight(cam, sceneMiddle(center, a, b, c, s.middle), s.light);
+  const L = options.light ?? defaultLight(cam, middle, s.light);
   out.light.x = L.x;
   out.light.y = L.y;
   out.light.z = L.z;
@@ -256,8 +251,10 @@ export function renderEye(
   sp[0] = center.x;
   sp[1] = center.y;
   sp[2] = center.z;
-  sp[3] = scene.radius;
-  tr[0] = a.x;
+  // A hidden primitive is made bad input, which never hits (the kernels' contract):
+  // its index stays, so primitive 0 is the sphere and 1 the triangle either way.
+  sp[3] = show === 'triangle' ? NaN : scene.radius;
+  tr[0] = show === 'sphere' ? NaN : a.x;
   tr[1] = a.y;
   tr[2] = a.z;
   tr[3] = b.x;

@@ -23,6 +23,9 @@ import type { Precision } from '../math';
 /** How a shadow ray leaves the surface. */
 export type SpawnMode = 'raw' | 'epsilon' | 'offset';
 export const SPAWN_MODES: readonly SpawnMode[] = ['raw', 'epsilon', 'offset'];
+/** The eye's shadow setting: none, or shadow rays spawned one of those ways. */
+export type ShadowMode = 'off' | SpawnMode;
+export const SHADOW_MODES: readonly ShadowMode[] = ['off', ...SPAWN_MODES];
 
 /**
  * tMin for 'epsilon', in units of the shadow ray's d = L − p (the light is at

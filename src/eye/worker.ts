@@ -10,3 +10,5 @@ const scope = self as unknown as {
 };
 const server = createEyeServer((m, transfer) => scope.postMessage(m, transfer));
 scope.onmessage = (ev) => server.onMessage(ev.data);
+// Alive and listening: the client's start watchdog waits for this (client.ts).
+scope.postMessage({ type: 'ready' }, []);

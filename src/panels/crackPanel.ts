@@ -6,6 +6,7 @@
 import { CRACK, FALSE_HIT, type CrackImage } from '../bench/crackImage';
 import { h, setText } from './dom';
 import type { Panel } from './panel';
+import { loadBenchWorker, startWorker } from './workers';
 
 /** Face colours (Okabe–Ito, red left out: red is a crack). */
 const FACES = [
@@ -132,32 +133,34 @@ export class CrackPanel implements Panel {
     this.castBtn.disabled = true;
     setText(this.status, 'Casting…');
     this.status.setAttribute('data-value', 'NaN');
-    try {
-      if (this.worker === null) {
-        const { default: BenchWorker } = await import('../bench/worker?worker&inline');
-        this.worker = new BenchWorker();
-        this.worker.onmessage = (ev: MessageEvent) => {
-          const m = ev.data as { type: 'cracks'; image: CrackImage } | { type: 'error'; message: string };
+    if (this.worker === null) {
+      this.worker = await startWorker(loadBenchWorker, {
+        message: (data) => {
+          const m = data as { type: 'cracks'; image: CrackImage } | { type: 'error'; message: string };
           this.castBtn.disabled = false;
           if (m.type === 'cracks') this.show(m.image);
           else setText(this.status, `The crack view failed: ${m.message}`);
-        };
-      }
-      this.worker.postMessage({
-        type: 'cracks',
-        options: {
-          mesh: this.sel.mesh.value,
-          aim: this.sel.aim.value,
-          ulpsPerPixel: Number(this.sel.zoom.value),
-          method: this.sel.method.value,
-          precision: this.sel.precision.value,
-          size: 128,
+        },
+        fail: (why) => {
+          // Whatever the cause (issue 10: never a silent hang), the panel says so; the next cast starts a new worker.
+          setText(this.status, `The crack view could not run: ${why}.`);
+          this.castBtn.disabled = false;
+          this.worker = null;
         },
       });
-    } catch (err) {
-      setText(this.status, `The crack view could not start: ${String((err as Error)?.message ?? err)}`);
-      this.castBtn.disabled = false;
+      if (this.worker === null) return;
     }
+    this.worker.postMessage({
+      type: 'cracks',
+      options: {
+        mesh: this.sel.mesh.value,
+        aim: this.sel.aim.value,
+        ulpsPerPixel: Number(this.sel.zoom.value),
+        method: this.sel.method.value,
+        precision: this.sel.precision.value,
+        size: 128,
+      },
+    });
   }
 
   private show(img: CrackImage): void {

@@ -6,6 +6,7 @@
 import { figure, worstBary, worstUlps, wrongOf, type Entry } from '../bench/summary';
 import { h, setText } from './dom';
 import type { Panel } from './panel';
+import { loadBenchWorker, startWorker } from './workers';
 
 export class SpeedPanel implements Panel {
   readonly el: HTMLElement;
@@ -46,12 +47,10 @@ export class SpeedPanel implements Panel {
     this.bar.value = 0;
     setText(this.status, 'Loading the benchmark…');
     this.result.replaceChildren();
-    try {
-      const { default: BenchWorker } = await import('../bench/worker?worker&inline');
-      this.worker?.terminate();
-      const w = (this.worker = new BenchWorker());
-      w.onmessage = (ev: MessageEvent) => {
-        const m = ev.data as
+    this.worker?.terminate();
+    const w = (this.worker = await startWorker(loadBenchWorker, {
+      message: (data) => {
+        const m = data as
           | { type: 'progress'; done: number; total: number; label: string }
           | { type: 'done'; entries: Entry[]; svg: string; header: string }
           | { type: 'error'; message: string };
@@ -61,18 +60,22 @@ export class SpeedPanel implements Panel {
           setText(this.status, `${m.label}…`);
         } else if (m.type === 'done') {
           this.show(m.entries, m.svg, m.header);
-          w.terminate();
+          w?.terminate();
           this.worker = null;
         } else {
           setText(this.status, `The benchmark failed: ${m.message}`);
           this.runBtn.disabled = false;
         }
-      };
-      w.postMessage({ type: 'run' });
-    } catch (err) {
-      setText(this.status, `The benchmark could not start: ${String((err as Error)?.message ?? err)}`);
-      this.runBtn.disabled = false;
-    }
+      },
+      fail: (why) => {
+        // Whatever the cause (issue 10: never a silent hang), the panel says so and can be run again.
+        setText(this.status, `The benchmark could not run: ${why}.`);
+        this.bar.classList.add('hidden');
+        this.runBtn.disabled = false;
+        this.worker = null;
+      },
+    }));
+    w?.postMessage({ type: 'run' });
   }
 
   private show(entries: Entry[], svg: string, header: string): void {

@@ -15,6 +15,8 @@ import {
   type Precision,
   type Vec3,
 } from '../math';
+import { SHADOW_MODES, type ShadowMode } from '../eye/spawn';
+import { EYE_AIMS, EYE_SIZES, type EyeAim } from '../eye/view';
 import { STEPS } from './steps';
 
 /**
@@ -121,7 +123,8 @@ const flag = (name: string, extra: Partial<FlagKey> = {}): FlagKey => ({
 /** Each coordinate of a vector key. */
 const COORDINATE = num('x', 0, { min: -COORD_LIMIT, max: COORD_LIMIT });
 
-export const VIEWS = ['both', 'sphere', 'triangle'] as const;
+/** 'eye': both, and the eye's view (in embed mode it takes the canvas's place). */
+export const VIEWS = ['both', 'sphere', 'triangle', 'eye'] as const;
 /** Grid steps for drags and nudges (0: off). */
 export const SNAPS = [0, 0.1, 0.5] as const;
 
@@ -162,7 +165,11 @@ export const SCHEMA = {
   /** Which primitives are shown. */
   view: choice<(typeof VIEWS)[number]>('view', VIEWS, 'both', {
     always: true,
-    control: { kind: 'select', label: 'Show', optionLabels: { both: 'sphere and triangle' } },
+    control: {
+      kind: 'select',
+      label: 'Show',
+      optionLabels: { both: 'sphere and triangle', eye: 'both, and what the eye sees' },
+    },
   }),
   /** Significant digits shown. */
   digits: num('digits', 6, {
@@ -193,6 +200,20 @@ export const SCHEMA = {
   embed: flag('embed'),
   /** Lecture theme: large type and high contrast. */
   lecture: flag('lecture'),
+  // What the eye sees (src/panels/eyePanel.ts, src/eye/view.ts): the panel
+  // edits these itself, so they have no row in the settings toolbar.
+  /** The eye's image is rendered (view=eye renders it too). */
+  eye: flag('eye'),
+  /** The image's width in pixels: 256 × 144, or 512 × 288. */
+  eyeSize: choice<number>('eyeSize', EYE_SIZES, 256),
+  /** The eye's vertical field of view in degrees, when it looks at the middle (a zoom fits the primitive). */
+  fov: num('fov', 50, { min: 5, max: 120 }),
+  /** Where the eye looks: the middle of the shown scene, or zoomed onto the sphere or the triangle. */
+  eyeAim: choice<EyeAim>('eyeAim', EYE_AIMS, 'middle'),
+  /** Paint magenta the pixels whose verdict differs from robust's, and count them. */
+  wrong: flag('wrong'),
+  /** Shadow rays from each hit, and how they leave the surface. */
+  shadows: choice<ShadowMode>('shadows', SHADOW_MODES, 'off'),
 };
 
 type ValueOf<K> = K extends { default: infer T } ? T : never;

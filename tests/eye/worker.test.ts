@@ -64,7 +64,7 @@ describe('worker side', () => {
     server.onMessage(req(2, { pixels: buf }));
     server.onMessage(req(3));
     flush();
-    expect(posted.map((p) => [p.m.type, p.m.id])).toEqual([
+    expect(posted.map((p) => [p.m.type, (p.m as { id: number }).id])).toEqual([
       ['dropped', 1],
       ['dropped', 2],
       ['image', 3],

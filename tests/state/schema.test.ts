@@ -148,7 +148,7 @@ describe('each limit is refused with its notice, and the state is left as it was
     ['sphereMethod=magic', 'sphereMethod must be one of textbook, stable, robust, exact'],
     ['triangleMethod=Cramer', 'triangleMethod must be one of cramer, moller-trumbore, watertight, robust, exact'],
     ['precision=float16', 'precision must be one of float64, float32'],
-    ['view=everything', 'view must be one of both, sphere, triangle'],
+    ['view=everything', 'view must be one of both, sphere, triangle, eye'],
     ['snap=0.2', 'snap must be one of 0, 0.1, 0.5'],
     ['cull=yes', 'cull must be 0 or 1'],
     ['embed=true', 'embed must be 0 or 1'],
@@ -156,6 +156,13 @@ describe('each limit is refused with its notice, and the state is left as it was
     ['a=1,2,3e999', 'a.z is not a finite number'],
     ['b=-1e10,0,0', `b.x is beyond ±${COORD_LIMIT}`],
     ['c=Infinity,0,0', 'c.x is not a finite number'],
+    ['eye=on', 'eye must be 0 or 1'],
+    ['eyeSize=300', 'eyeSize must be one of 256, 512'],
+    ['fov=180', 'fov must be from 5 to 120'],
+    ['fov=4', 'fov must be from 5 to 120'],
+    ['eyeAim=centre', 'eyeAim must be one of middle, sphere, triangle'],
+    ['wrong=2', 'wrong must be 0 or 1'],
+    ['shadows=soft', 'shadows must be one of off, raw, epsilon, offset'],
   ];
   test.each(REFUSED)('%s', (hash, why) => {
     const { state, notices } = parseHash(hash);
