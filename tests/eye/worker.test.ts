@@ -2,9 +2,14 @@
 // the newest request and transfers the pixels; the main-thread side
 // (client.ts) keeps one request in flight, sends the newest when the answer
 // comes, recycles buffers, and falls back to rendering on the main thread.
-import { describe, expect, test } from 'vitest';
+import { afterEach, describe, expect, test, vi } from 'vitest';
 import { createEyeClient, type WorkerLike } from '../../src/eye/client';
-import type { EyeRenderRequest, EyeRenderResult, EyeWorkerReply } from '../../src/eye/protocol';
+import {
+  WORKER_TIMEOUT_MS,
+  type EyeRenderRequest,
+  type EyeRenderResult,
+  type EyeWorkerReply,
+} from '../../src/eye/protocol';
 import { renderEye, type EyeScene } from '../../src/eye/render';
 import { createEyeServer } from '../../src/eye/server';
 import { defaultState } from '../../src/state/state';
@@ -243,5 +248,150 @@ describe('main-thread side', () => {
     expect(errors).toHaveLength(1);
     expect(errors[0]).toMatch(/fovDeg/);
     expect(images.map((r) => r.id)).toEqual([2]);
+  });
+});
+
+/** A worker that answers only when told: 'ready', a reply, or an error event. */
+class QuietWorker implements WorkerLike {
+  onmessage: ((ev: MessageEvent) => void) | null = null;
+  onerror: ((ev: ErrorEvent) => void) | null = null;
+  sent: EyeRenderRequest[] = [];
+  terminated = false;
+  postMessage(message: unknown): void {
+    this.sent.push(structuredClone(message) as EyeRenderRequest);
+  }
+  say(m: EyeWorkerReply): void {
+    this.onmessage?.({ data: m } as MessageEvent);
+  }
+  /** Renders the newest request sent, as the worker would. */
+  answerLast(): void {
+    const r = this.sent[this.sent.length - 1];
+    const img = renderEye(r.scene, r.options);
+    this.say({
+      type: 'image',
+      id: r.id,
+      width: img.width,
+      height: img.height,
+      pixels: img.pixels.buffer as ArrayBuffer,
+      counts: img.counts,
+      explainedPixel: img.explainedPixel,
+      light: img.light,
+      renderMs: 1,
+    });
+  }
+  terminate(): void {
+    this.terminated = true;
+  }
+}
+
+describe('the watchdog: no worker failure is silent', () => {
+  afterEach(() => {
+    vi.useRealTimers();
+  });
+
+  function quietClient(w: QuietWorker, clock: { t: number }) {
+    const runs: (() => void)[] = [];
+    const images: EyeRenderResult[] = [];
+    const errors: string[] = [];
+    const fallbacks: string[] = [];
+    const client = createEyeClient({
+      createWorker: () => w,
+      onImage: (r) => images.push(r),
+      onError: (m) => errors.push(m),
+      onFallback: (why) => fallbacks.push(why),
+      schedule: (run) => runs.push(run),
+      now: () => clock.t,
+    });
+    /** Advances the clock and the timers together. */
+    const wait = (ms: number) => {
+      clock.t += ms;
+      vi.advanceTimersByTime(ms);
+    };
+    return { client, runs, images, errors, fallbacks, wait };
+  }
+
+  test('a worker that never says ready: after 5 s the main thread takes over and redoes the request', () => {
+    vi.useFakeTimers();
+    const w = new QuietWorker();
+    const { client, runs, images, fallbacks, wait } = quietClient(w, { t: 0 });
+    expect(WORKER_TIMEOUT_MS).toBe(5000);
+    client.request(scene(), small);
+    expect(w.sent).toHaveLength(1);
+    wait(WORKER_TIMEOUT_MS - 1);
+    expect(client.mode).toBe('worker');
+    expect(fallbacks).toEqual([]);
+    wait(1);
+    expect(client.mode).toBe('main-thread');
+    expect(w.terminated).toBe(true);
+    expect(fallbacks).toEqual(["the eye's worker did not start within 5 s"]);
+    runs.shift()!();
+    expect(images.map((r) => r.id)).toEqual([1]);
+    expect(images[0].counts).toEqual(renderEye(scene(), small).counts);
+    // A late 'ready' from the terminated worker changes nothing.
+    w.say({ type: 'ready' });
+    expect(client.mode).toBe('main-thread');
+  });
+
+  test('ready in time: no fallback; a render unanswered for 5 s is reported once, and its late image still drawn', () => {
+    vi.useFakeTimers();
+    const w = new QuietWorker();
+    const { client, images, errors, fallbacks, wait } = quietClient(w, { t: 0 });
+    client.request(scene(), small);
+    wait(4000);
+    w.say({ type: 'ready' });
+    wait(2000);
+    expect(client.mode).toBe('worker');
+    expect(fallbacks).toEqual([]);
+    // The request sent before 'ready' is timed from the start: 2 s so far.
+    expect(errors).toEqual([]);
+    wait(3000);
+    expect(errors).toEqual(["the eye's worker has not answered for 5 s; waiting for it"]);
+    wait(10_000);
+    expect(errors).toHaveLength(1);
+    w.answerLast();
+    expect(images.map((r) => r.id)).toEqual([1]);
+    // Answered promptly from now on: nothing more reported.
+    client.request(scene(), small);
+    wait(1000);
+    w.answerLast();
+    wait(10_000);
+    expect(errors).toHaveLength(1);
+    expect(images.map((r) => r.id)).toEqual([1, 2]);
+  });
+
+  test('an error event after ready is the request’s failure: reported, and the next request goes', () => {
+    vi.useFakeTimers();
+    const w = new QuietWorker();
+    const { client, errors, fallbacks } = quietClient(w, { t: 0 });
+    w.say({ type: 'ready' });
+    client.request(scene(), small);
+    w.onerror?.({ message: 'out of memory' } as ErrorEvent);
+    expect(errors).toEqual(["the eye's worker failed: out of memory"]);
+    expect(fallbacks).toEqual([]);
+    client.request(scene(), small);
+    expect(w.sent.map((r) => r.id)).toEqual([1, 2]);
+  });
+
+  test('an error event before ready, or a constructor that throws: the main thread, with the reason', () => {
+    vi.useFakeTimers();
+    const w = new QuietWorker();
+    const { client, fallbacks } = quietClient(w, { t: 0 });
+    w.onerror?.({ message: '' } as ErrorEvent);
+    expect(client.mode).toBe('main-thread');
+    expect(fallbacks).toEqual(["the eye's worker failed to start"]);
+    // The start watchdog was stopped with it: no second reason later.
+    vi.advanceTimersByTime(10_000);
+    expect(fallbacks).toHaveLength(1);
+
+    const why: string[] = [];
+    const c2 = createEyeClient({
+      createWorker: () => {
+        throw new Error('blocked by policy');
+      },
+      onImage: () => {},
+      onFallback: (r) => why.push(r),
+    });
+    expect(c2.mode).toBe('main-thread');
+    expect(why).toEqual(['no worker could start (blocked by policy)']);
   });
 });
