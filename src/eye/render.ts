@@ -166,16 +166,19 @@ function grow(s: EyeScratch, n: number): void {
 }
 
 /**
- * The default light: beside the eye, above and to its right, so the sides the
- * eye sees are mostly lit, the terminator shows near the sphere's lower left
- * limb and shadows fall back into the scene. D = |middle − e| (1 if e is the middle).
- *   L = e + D·(0.6·r + 0.8·v + 0.2·f)
+ * The default light: behind the eye, above and to its right, so the sides the
+ * eye sees are mostly lit (the whole lit side shows acne when there is acne),
+ * the terminator shows near the sphere's lower left limb and shadows fall back
+ * into the scene. D = |middle − e| (1 if e is the middle).
+ *   L = e + D·(0.45·r + 0.55·v − 0.35·f)
+ * (A light high above the eye, 0.6·r + 0.8·v + 0.2·f, left most of the
+ * default sphere's visible side unlit: a dark disc on the page.)
  */
 export function defaultLight(cam: Camera, middle: Vec3, out: Vec3): Vec3 {
   const D = Math.hypot(middle.x - cam.ex, middle.y - cam.ey, middle.z - cam.ez) || 1;
-  out.x = cam.ex + D * (0.6 * cam.rx + 0.8 * cam.vx + 0.2 * cam.fx);
-  out.y = cam.ey + D * (0.6 * cam.ry + 0.8 * cam.vy + 0.2 * cam.fy);
-  out.z = cam.ez + D * (0.6 * cam.rz + 0.8 * cam.vz + 0.2 * cam.fz);
+  out.x = cam.ex + D * (0.45 * cam.rx + 0.55 * cam.vx - 0.35 * cam.fx);
+  out.y = cam.ey + D * (0.45 * cam.ry + 0.55 * cam.vy - 0.35 * cam.fy);
+  out.z = cam.ez + D * (0.45 * cam.rz + 0.55 * cam.vz - 0.35 * cam.fz);
   return out;
 }
 
