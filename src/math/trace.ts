@@ -16,6 +16,7 @@ import {
   type SphereKernel,
   type TriangleKernel,
 } from './registry';
+import { resolveMaxUlps, ulpOf } from './robust';
 import type {
   Precision,
   Ray,
@@ -95,6 +96,8 @@ export function createSphereTrace(): SphereTrace {
     normal: nanVec(),
     invalid: undefined,
     decidedBy: undefined,
+    tBound: NaN,
+    tBoundUlps: NaN,
   };
 }
 
@@ -129,6 +132,8 @@ export function createTriangleTrace(): TriangleTrace {
     normal: nanVec(),
     invalid: undefined,
     decidedBy: undefined,
+    tBound: NaN,
+    tBoundUlps: NaN,
   };
 }
 
@@ -145,6 +150,7 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
   out.normal.x = out.normal.y = out.normal.z = NaN;
   out.invalid = undefined;
   out.decidedBy = undefined;
+  out.tBound = out.tBoundUlps = NaN;
   return out;
 }
 
@@ -156,6 +162,7 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
 export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {}, out?: SphereTrace): SphereTrace {
   const method = options.method ?? DEFAULT_SPHERE_METHOD;
   const precision = options.precision ?? DEFAULT_PRECISION;
+  const maxUlps = resolveMaxUlps(options.maxUlps);
   // An unknown method or precision, or robust/exact in float32: a RangeError.
   const core = kernelOf('sphere', method, precision, false);
   const scaleFree = infoOf('sphere', method)!.exactVerdicts;
@@ -187,12 +194,16 @@ export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {
     trace.invalid = REASONS[code];
     return trace;
   }
-  core(RAY, PRIM, T, 1, range[0], range[1], trace);
+  core(RAY, PRIM, T, 1, range[0], range[1], trace, maxUlps);
   const t = T[0];
   trace.originInside = trace.C < 0;
-  if (t === Infinity) return trace;
+  if (t === Infinity) {
+    trace.tBound = NaN;
+    return trace;
+  }
   trace.hit = true;
   trace.t = t;
+  trace.tBoundUlps = trace.tBound / ulpOf(t);
   trace.root = t === trace.t0 ? 0 : 1;
   const p = trace.point;
   p.x = e.x + t * d.x;
@@ -215,6 +226,7 @@ function resetTriangle(out: TriangleTrace, method: TriangleMethod, precision: Pr
   out.normal.x = out.normal.y = out.normal.z = NaN;
   out.invalid = undefined;
   out.decidedBy = undefined;
+  out.tBound = out.tBoundUlps = NaN;
   return out;
 }
 
@@ -231,6 +243,7 @@ export function traceTriangle(
 ): TriangleTrace {
   const method = options.method ?? DEFAULT_TRIANGLE_METHOD;
   const precision = options.precision ?? DEFAULT_PRECISION;
+  const maxUlps = resolveMaxUlps(options.maxUlps);
   const core = kernelOf('triangle', method, precision, false);
   const exact = infoOf('triangle', method)!.exactVerdicts;
   const trace = resetTriangle(out ?? createTriangleTrace(), method, precision);
@@ -294,11 +307,15 @@ export function traceTriangle(
   trace.normal.z = nz / nl;
   const cull = options.cullBackfaces === true;
   fillPrim(e, d, a, b, c);
-  core(RAY, PRIM, T, 1, range[0], range[1], cull, trace);
+  core(RAY, PRIM, T, 1, range[0], range[1], cull, trace, maxUlps);
   const t = T[0];
-  if (t === Infinity) return trace;
+  if (t === Infinity) {
+    trace.tBound = NaN;
+    return trace;
+  }
   trace.hit = true;
   trace.t = t;
+  trace.tBoundUlps = trace.tBound / ulpOf(t);
   trace.point.x = e.x + t * d.x;
   trace.point.y = e.y + t * d.y;
   trace.point.z = e.z + t * d.z;
