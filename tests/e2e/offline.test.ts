@@ -83,7 +83,9 @@ describe('the offline single file', () => {
     expect(await page.textContent('[data-quantity="cracks"]')).toMatch(/^moller-trumbore float32: \d+ crack pixels/);
     await page.click('[data-action="run-bench"]');
     await page.waitForSelector('.speed-plot', { timeout: 240_000 });
-    expect(await page.locator('.speed-table tbody tr').count()).toBe(6 + 8);
+    // A row per contender, three.js's Ray first (the contenders' list is the bench's: src/bench/entries.ts).
+    expect(await page.locator('.speed-table tbody tr').count()).toBeGreaterThan(10);
+    expect(await page.getAttribute('.speed-table tbody tr', 'data-entry')).toBe('sphere three.js Ray');
     await page.screenshot({ path: 'test-results/offline-workers.png' });
     expect(errors).toEqual([]);
     expect(requests).toEqual([]);

@@ -11,7 +11,7 @@ import {
   type EyeWorkerReply,
 } from '../../src/eye/protocol';
 import { renderEye, type EyeScene } from '../../src/eye/render';
-import { createEyeServer } from '../../src/eye/server';
+import { createEyeServer, WARM_UPS } from '../../src/eye/server';
 import { defaultState } from '../../src/state/state';
 
 function scene(): EyeScene {
@@ -84,6 +84,46 @@ describe('worker side', () => {
     server.onMessage(req(1, { pixels: buf }));
     flush();
     expect((posted[0].m as EyeRenderResult).pixels).toBe(buf);
+  });
+
+  test('after the first image the worker warms up, one small render per turn, and a request waiting goes first', () => {
+    const { server, posted, queue } = makeServer();
+    server.onMessage(req(1));
+    queue.shift()!(); // the render
+    expect(posted.map((p) => p.m.type)).toEqual(['image']);
+    // One warm-up scheduled; it renders and schedules the next, posting nothing.
+    expect(queue).toHaveLength(1);
+    queue.shift()!();
+    expect(queue).toHaveLength(1);
+    expect(posted).toHaveLength(1);
+    // A request arrives: the warm-up that runs first steps aside, the request is rendered.
+    server.onMessage(req(2));
+    expect(queue).toHaveLength(2);
+    queue.shift()!(); // the warm-up: a request waits, so it does nothing and schedules nothing
+    expect(queue).toHaveLength(1);
+    queue.shift()!(); // the request
+    expect(posted.map((p) => [p.m.type, (p.m as { id: number }).id])).toEqual([
+      ['image', 1],
+      ['image', 2],
+    ]);
+    // Then the remaining warm-ups, each once, and nothing more.
+    let turns = 0;
+    while (queue.length) {
+      queue.shift()!();
+      turns++;
+    }
+    expect(turns).toBe(WARM_UPS.length - 1);
+    expect(posted).toHaveLength(2);
+    server.onMessage(req(3));
+    queue.shift()!();
+    expect(queue).toHaveLength(0);
+    // Each warm-up is small and takes a path the default image does not.
+    for (const o of WARM_UPS) {
+      expect(o.width! * o.height!).toBeLessThan(36864 / 8);
+      expect(
+        o.precision === 'float32' || (o.shadows ?? 'off') !== 'off' || o.wrongPixels || o.sphereMethod,
+      ).toBeTruthy();
+    }
   });
 
   test('a bad option answers with an error; other messages are ignored', () => {
