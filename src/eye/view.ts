@@ -11,6 +11,7 @@ import {
   cameraBasis,
   fovToFit,
   pixelDirection,
+  pixelOf,
   shownMiddle,
   triangleCentroid,
   type Camera,
@@ -135,6 +136,22 @@ export function pixelAt(cam: Camera, fx: number, fy: number): number {
   const col = Math.min(cam.width - 1, Math.max(0, Math.floor(fx * cam.width)));
   const row = Math.min(cam.height - 1, Math.max(0, Math.floor(fy * cam.height)));
   return row * cam.width + col;
+}
+
+/**
+ * The pixel `cols` columns right and `rows` rows down of the one d passes
+ * through (the image's centre pixel when d is out of view), clamped to the
+ * image: the arrow keys on the image.
+ */
+export function pixelStep(cam: Camera, d: Vec3, cols: number, rows: number): number {
+  const p = pixelOf(cam, d);
+  const W = cam.width,
+    H = cam.height;
+  const col0 = p < 0 ? W >> 1 : p % W,
+    row0 = p < 0 ? H >> 1 : (p - (p % W)) / W;
+  const col = Math.min(W - 1, Math.max(0, col0 + cols)),
+    row = Math.min(H - 1, Math.max(0, row0 + rows));
+  return row * W + col;
 }
 
 /**

@@ -15,7 +15,7 @@ import { ALPHA, BETA, GAMMA, SPHERE, WRONG, type RGB } from '../eye/palette';
 import type { EyeClient } from '../eye/client';
 import type { EyeRenderResult } from '../eye/protocol';
 import type { EyeOptions } from '../eye/render';
-import { aimAtPixel, eyeCamera, EYE_NOTE, EYE_SIZES, eyeOptions, pixelAt } from '../eye/view';
+import { aimAtPixel, eyeCamera, EYE_NOTE, EYE_SIZES, eyeOptions, pixelAt, pixelStep } from '../eye/view';
 import type { Model } from '../state/model';
 import { keySpec, setFromText, type AppState, type StateKey } from '../state/state';
 import { h, setAttr, setText, toggleClass } from './dom';
@@ -121,7 +121,9 @@ export class EyePanel implements Panel {
       width: 256,
       height: 144,
       role: 'img',
+      tabindex: 0,
       'aria-label': 'What the eye sees: not rendered yet',
+      'aria-describedby': 'eye-keys',
     });
     this.ctx = this.canvas.getContext('2d');
     this.crossBox = svg('rect', { class: 'eye-cross-box', width: '1', height: '1' }) as SVGRectElement;
@@ -140,6 +142,7 @@ export class EyePanel implements Panel {
     this.canvas.addEventListener('pointermove', (ev) => this.dragging && this.aim(ev));
     this.canvas.addEventListener('pointerup', (ev) => this.pointerUp(ev));
     this.canvas.addEventListener('pointercancel', (ev) => this.pointerUp(ev));
+    this.canvas.addEventListener('keydown', (ev) => this.key(ev));
 
     // The controls, each a state key checked by the schema (a control refuses what a link refuses).
     this.fovInput = h('input', {
@@ -217,8 +220,8 @@ export class EyePanel implements Panel {
       h('h2', { id: 'eye-title' }, 'What the eye sees'),
       h(
         'p',
-        { class: 'hint' },
-        'One ray per pixel from e, cast against the sphere and the triangle with the chosen methods: the sphere lit by a point light, the triangle coloured by α, β, γ. The crosshair marks the explained ray; click or drag on the image to point d through a pixel.',
+        { class: 'hint', id: 'eye-keys' },
+        'One ray per pixel from e, cast against the sphere and the triangle with the chosen methods: the sphere lit by a point light, the triangle coloured by α, β, γ. The crosshair marks the explained ray; click or drag on the image to point d through a pixel (or the arrow keys on it: one pixel, ten with Shift).',
       ),
       this.toggle,
       this.body,
@@ -405,6 +408,19 @@ export class EyePanel implements Panel {
     const cam = eyeCamera(s, this.options, this.cam, this.middle);
     const p = pixelAt(cam, ev.offsetX / this.dragW, ev.offsetY / this.dragH);
     if (p >= 0 && aimAtPixel(cam, p, s.d)) this.page.changed(false);
+  }
+
+  /** Arrow keys on the image: d one pixel over (ten with Shift), the URL written per press. */
+  private key(ev: KeyboardEvent): void {
+    const step = ev.shiftKey ? 10 : 1;
+    const cols = ev.key === 'ArrowLeft' ? -step : ev.key === 'ArrowRight' ? step : 0;
+    const rows = ev.key === 'ArrowUp' ? -step : ev.key === 'ArrowDown' ? step : 0;
+    if (cols === 0 && rows === 0) return;
+    ev.preventDefault();
+    const s = this.page.state;
+    eyeOptions(s, s, this.options, this.target);
+    const cam = eyeCamera(s, this.options, this.cam, this.middle);
+    if (aimAtPixel(cam, pixelStep(cam, s.d, cols, rows), s.d)) this.page.changed(true);
   }
 
   private pointerUp(ev: PointerEvent): void {

@@ -4,6 +4,7 @@
 // embed; and a page benchmark (render ms per method, images per second while
 // dragging), printed and written to test-results/eye-bench.json, never asserted.
 import { mkdirSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, test } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { createCamera, pixelOf } from '../../src/eye/camera';
@@ -215,6 +216,57 @@ describe('the image and a click on it', () => {
     expect(await page.getAttribute(EYE, 'data-requested')).toBe(requested);
     expect(log.errors).toEqual([]);
     await page.close();
+  });
+});
+
+describe('keyboard and accessibility', () => {
+  test('the arrow keys on the image move d one pixel (ten with Shift); axe finds nothing serious, light and dark', async () => {
+    const { page, log } = await openPage(browser, base + '#eye=1');
+    await imageDrawn(page);
+    const s = await pageStateOf(page);
+    const cam = eyeCamera(s, nodeImage(s).o, createCamera(), { x: 0, y: 0, z: 0 });
+    const p0 = pixelOf(cam, s.d);
+    await page.focus(`${EYE} canvas`);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowDown');
+    await imageDrawn(page);
+    const now = await pageStateOf(page);
+    expect(pixelOf(cam, now.d)).toBe(p0 + 1 + 10 * 256);
+    expect(Number(await page.getAttribute(`${EYE} .eye-cross`, 'data-pixel'))).toBe(p0 + 1 + 10 * 256);
+    expect(parseHash(await page.evaluate(() => location.hash)).state.d).toEqual(now.d);
+    expect(log.errors).toEqual([]);
+    await page.close();
+
+    for (const [scheme, hash] of [
+      ['light', '#eye=1&wrong=1&shadows=offset'],
+      ['dark', '#eye=1&wrong=1&shadows=offset'],
+      ['light', '#embed=1&view=eye'],
+    ] as const) {
+      // bypassCSP: the page's policy (rightly) refuses the injected axe script
+      const pg = await browser.newPage({ viewport: { width: 1280, height: 720 }, bypassCSP: true });
+      await pg.emulateMedia({ colorScheme: scheme });
+      await pg.goto(base + hash);
+      await pg.waitForFunction(() => (window as unknown as { raylab?: { ready: boolean } }).raylab?.ready === true);
+      await imageDrawn(pg);
+      await pg.addScriptTag({ path: resolve('node_modules/axe-core/axe.min.js') });
+      const violations = await pg.evaluate(async () => {
+        const axe = (
+          window as unknown as {
+            axe: {
+              run(
+                context: unknown,
+              ): Promise<{ violations: { id: string; impact: string; nodes: { target: string[] }[] }[] }>;
+            };
+          }
+        ).axe;
+        const r = await axe.run(document.querySelector('[data-panel="eye"]'));
+        return r.violations
+          .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+          .map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+      });
+      expect(violations, `${scheme} ${hash}`).toEqual([]);
+      await pg.close();
+    }
   });
 });
 

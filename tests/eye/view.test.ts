@@ -4,7 +4,7 @@
 import { describe, expect, test } from 'vitest';
 import { createCamera, fovToFit, pixelOf, sceneMiddle } from '../../src/eye/camera';
 import { renderEye, type EyeOptions } from '../../src/eye/render';
-import { aimAtPixel, eyeCamera, EYE_NOTE, eyeOptions, pixelAt } from '../../src/eye/view';
+import { aimAtPixel, eyeCamera, EYE_NOTE, eyeOptions, pixelAt, pixelStep } from '../../src/eye/view';
 import { applyHardCase, applyPreset, HARD_CASES, PRESETS } from '../../src/state/presets';
 import { defaultState, type AppState } from '../../src/state/state';
 
@@ -172,6 +172,20 @@ describe('one camera for the image, the crosshair and a click', () => {
     expect(pixelAt(cam, -0.2, 0.5)).toBe(72 * 256);
     expect(pixelAt(cam, 1.5, -3)).toBe(255);
     expect(pixelAt(cam, NaN, 0.5)).toBe(-1);
+  });
+
+  test('pixelStep: the arrow keys move from d’s pixel, clamped to the image; from the centre when d is out of view', () => {
+    const s = defaultState();
+    const cam = eyeCamera(s, optionsOf(s).o, createCamera(), v(0, 0, 0));
+    const p = pixelOf(cam, s.d);
+    const col = p % 256,
+      row = Math.floor(p / 256);
+    expect(pixelStep(cam, s.d, 1, 0)).toBe(p + 1);
+    expect(pixelStep(cam, s.d, 0, -10)).toBe(p - 2560);
+    expect(pixelStep(cam, s.d, -1000, 0)).toBe(row * 256);
+    expect(pixelStep(cam, s.d, 0, 1000)).toBe(143 * 256 + col);
+    // d turned around: behind the eye, so the step starts at the centre pixel (128, 72).
+    expect(pixelStep(cam, v(-s.d.x, -s.d.y, -s.d.z), 1, 1)).toBe(73 * 256 + 129);
   });
 
   test('aimAtPixel: d through the pixel, |d| kept; the image marks that very pixel', () => {
