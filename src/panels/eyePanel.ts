@@ -171,8 +171,7 @@ export class EyePanel implements Panel {
     this.status = h('p', { class: 'eye-status', role: 'status' });
     this.note = h('p', { class: 'hint eye-note' });
     this.caption = h('p', { class: 'eye-caption' });
-    const item = (label: string, slot: NumberSlot, unit = '') =>
-      h('span', { class: 'eye-count' }, `${label} `, slot.el, unit);
+    const item = (label: string, slot: NumberSlot) => h('span', { class: 'eye-count' }, `${label} `, slot.el);
     this.body = h(
       'div',
       { class: 'eye-body hidden' },
@@ -192,7 +191,7 @@ export class EyePanel implements Panel {
         { class: 'eye-numbers' },
         item('wrong pixels', this.wrongPx),
         item('acne pixels', this.acnePx),
-        item('render', this.renderMs, ' ms'),
+        item('render ms', this.renderMs),
       ),
       this.caption,
       this.status,
@@ -378,7 +377,7 @@ export class EyePanel implements Panel {
       const o = this.options;
       setText(
         this.caption,
-        `${o.show === 'triangle' ? '' : `○ ${o.sphereMethod}`}${o.show === 'both' ? ' + ' : ''}${o.show === 'sphere' ? '' : `△ ${o.triangleMethod}`}, ${o.precision} · ${W} × ${H} · ${c.sphere} sphere, ${c.triangle} triangle pixels${p < 0 ? ' · d points out of view' : ''}`,
+        `${o.show === 'triangle' ? '' : `○ ${o.sphereMethod}`}${o.show === 'both' ? ' + ' : ''}${o.show === 'sphere' ? '' : `△ ${o.triangleMethod}`}, ${o.precision} · ${W} × ${H} · ${c.sphere} sphere, ${c.triangle} triangle pixels${p < 0 ? ' · d points out of view' : ''}${c.sphere + c.triangle === 0 && this.page.state.eyeAim === 'middle' ? ' · nothing is as large as a pixel here: try Aim, zoom onto the sphere or the triangle' : ''}`,
       );
       setAttr(
         this.canvas,
