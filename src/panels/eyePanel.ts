@@ -62,6 +62,13 @@ for (let bits = 0; bits < 16; bits++) {
   NOTE_TEXT.push(parts.length ? `Note: ${parts.join('; ')}.` : '');
 }
 
+function setLine(l: SVGLineElement, x1: number, y1: number, x2: number, y2: number): void {
+  l.x1.baseVal.value = x1;
+  l.y1.baseVal.value = y1;
+  l.x2.baseVal.value = x2;
+  l.y2.baseVal.value = y2;
+}
+
 const rgb = (c: RGB) => `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
 
 /** A swatch and its words, for the legend; the colour set through CSSOM (the CSP allows no style attributes). */
@@ -79,7 +86,9 @@ export class EyePanel implements Panel {
   private imageData: ImageData | null = null;
   private readonly cross: SVGSVGElement;
   private readonly crossBox: SVGRectElement;
-  private readonly crossH: SVGPathElement;
+  /** The arms: left, right, up, down of the pixel. */
+  private readonly arms: SVGLineElement[];
+  private shownPixel = NaN;
   private readonly status: HTMLElement;
   private readonly note: HTMLElement;
   private readonly caption: HTMLElement;
@@ -127,7 +136,7 @@ export class EyePanel implements Panel {
     });
     this.ctx = this.canvas.getContext('2d');
     this.crossBox = svg('rect', { class: 'eye-cross-box', width: '1', height: '1' }) as SVGRectElement;
-    this.crossH = svg('path', { class: 'eye-cross-arms' }) as SVGPathElement;
+    this.arms = [0, 1, 2, 3].map(() => svg('line', { class: 'eye-cross-arms' }) as SVGLineElement);
     this.cross = svg('svg', {
       class: 'eye-cross hidden',
       viewBox: '0 0 256 144',
@@ -135,7 +144,7 @@ export class EyePanel implements Panel {
       'aria-hidden': 'true',
       'data-pixel': '-1',
     }) as SVGSVGElement;
-    this.cross.append(this.crossH, this.crossBox);
+    this.cross.append(...this.arms, this.crossBox);
     const frame = h('div', { class: 'eye-frame' }, this.canvas);
     frame.append(this.cross);
     this.canvas.addEventListener('pointerdown', (ev) => this.pointerDown(ev));
@@ -339,6 +348,7 @@ export class EyePanel implements Panel {
       this.canvas.width = W;
       this.canvas.height = H;
       setAttr(this.cross, 'viewBox', `0 0 ${W} ${H}`);
+      this.shownPixel = NaN;
     }
     if (this.ctx) {
       if (this.imageData === null || this.imageData.width !== W || this.imageData.height !== H)
@@ -348,20 +358,7 @@ export class EyePanel implements Panel {
     }
     this.client?.recycle(r.pixels);
     const p = r.explainedPixel;
-    toggleClass(this.cross, 'hidden', p < 0);
-    setAttr(this.cross, 'data-pixel', String(p));
-    if (p >= 0) {
-      const col = p % W,
-        row = (p - col) / W;
-      setAttr(this.crossBox, 'x', String(col));
-      setAttr(this.crossBox, 'y', String(row));
-      // Arms from the image's edges to a pixel short of the box, so the pixel itself stays visible.
-      setAttr(
-        this.crossH,
-        'd',
-        `M0 ${row + 0.5}H${col - 1}M${col + 2} ${row + 0.5}H${W}M${col + 0.5} 0V${row - 1}M${col + 0.5} ${row + 2}V${H}`,
-      );
-    }
+    if (p !== this.shownPixel) this.moveCross(p, W, H);
     const asked = this.asked[r.id & 7];
     const c = r.counts;
     this.wrongPx.set(asked & 1 ? c.wrong : NaN, 6);
@@ -385,6 +382,24 @@ export class EyePanel implements Panel {
         `What the eye sees, ${W} × ${H} pixels: ${c.sphere} show the sphere, ${c.triangle} the triangle, ${c.background} the background${asked & 1 ? `; ${c.wrong} wrong` : ''}${asked & 2 ? `; ${c.acne} acne` : ''}.`,
       );
     }
+  }
+
+  /** The crosshair on pixel p (hidden when p < 0), set through the SVG DOM's numbers: no strings per image. */
+  private moveCross(p: number, W: number, H: number): void {
+    this.shownPixel = p;
+    toggleClass(this.cross, 'hidden', p < 0);
+    setAttr(this.cross, 'data-pixel', String(p));
+    if (p < 0) return;
+    const col = p % W,
+      row = (p - col) / W;
+    this.crossBox.x.baseVal.value = col;
+    this.crossBox.y.baseVal.value = row;
+    // Arms from the image's edges to a pixel short of the box, so the pixel itself stays visible.
+    const a = this.arms;
+    setLine(a[0], 0, row + 0.5, col - 1, row + 0.5);
+    setLine(a[1], col + 2, row + 0.5, W, row + 0.5);
+    setLine(a[2], col + 0.5, 0, col + 0.5, row - 1);
+    setLine(a[3], col + 0.5, row + 2, col + 0.5, H);
   }
 
   // ---- click or drag on the image: d through that pixel ---------------------
