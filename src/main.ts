@@ -52,16 +52,18 @@ const theme = new ThemeButton((dark) => {
 const header = new Header(page, { link: writeHash, snapshot: () => stage?.snapshot() ?? null }, theme.el);
 const announcer = new Announcer();
 const stagePanels: Panel[] = [new StepBar(page), new Presets(page, reframe)];
+// The live math first, then what edits it (issue 10: at 1280×720 the
+// settings used to fill the first screen).
 const sidePanels: Panel[] = [
   new KeyStrip(),
-  new Settings(page),
+  new SpherePanel(),
+  new TrianglePanel(),
   new Values(page, (key) => {
     focusedHandle = key;
     stage?.highlight(key);
     schedule(false);
   }),
-  new SpherePanel(),
-  new TrianglePanel(),
+  new Settings(page),
   new HardCases(page, reframe),
   new SlipsPanel(),
   new SpeedPanel(),
@@ -173,6 +175,8 @@ window.raylab = {
   /** A handle's position in client (page) pixels, or null before the 3D view is up. */
   handleScreen: (key: HandleKey) => stage?.handleScreen(key) ?? null,
   camera: () => stage?.view.camera.position.toArray() ?? null,
+  /** How the 3D view frames the scene: 'one' view, 'far' (an inset around e) or 'huge' (a tangent plane). */
+  regime: () => stage?.view.regime ?? null,
   /** three.js's resource counts (constant over a session: objects are created once). */
   renderInfo: () => stage?.renderInfo() ?? null,
   frameTimes: () => Array.from(frameMs.subarray(0, Math.min(frameCount, frameMs.length))),

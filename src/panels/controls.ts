@@ -33,7 +33,7 @@ export class Settings implements Panel {
   private readonly segments = new Map<StateKey, HTMLButtonElement[]>();
 
   constructor(private readonly page: PageContext) {
-    this.el = h('div', { class: 'toolbar', role: 'group', 'aria-label': 'Settings' });
+    this.el = h('div', { class: 'toolbar', role: 'group', 'aria-label': 'Settings', 'data-panel': 'settings' });
     for (const key of STATE_KEYS) {
       const k = keySpec(key);
       if (k.control && k.control.kind !== 'value') this.el.append(this.setting(key, k));

@@ -1,27 +1,9 @@
-// Numbers as the page shows them: `digits` significant digits, trailing
-// zeros dropped, −0 as 0, NaN as an em dash; the full value (shortest
-// round-trip form) goes to data-value and the hover title.
+// The panels' fixed texts (made once, not per frame); numbers are written by
+// src/state/numbers.ts, re-exported here for the panels.
 
 import type { RobustTier } from '../math';
 
-export function formatNumber(x: number, digits: number): string {
-  if (Number.isNaN(x)) return '—';
-  if (x === Infinity) return '∞';
-  if (x === -Infinity) return '−∞';
-  if (x === 0) return '0';
-  let s = x.toPrecision(digits);
-  if (s.includes('e')) {
-    const [m, ex] = s.split('e');
-    const mm = m.includes('.') ? m.replace(/\.?0+$/, '') : m;
-    s = `${mm}×10^${Number(ex)}`;
-  } else if (s.includes('.')) s = s.replace(/\.?0+$/, '');
-  return s.replace('-', '−');
-}
-
-/** The exact value as text: String(x) round-trips every double. */
-export function fullValue(x: number): string {
-  return Number.isNaN(x) ? 'NaN' : String(x);
-}
+export { formatNumber, formatTex, fullValue } from '../state/numbers';
 
 /** What robust's deciding tier did, in words (robust only). */
 const TIER_TEXT: Record<RobustTier, string> = {

@@ -7,7 +7,7 @@
 import type { Model } from '../state/model';
 import { STEPS } from '../state/steps';
 import { h, setAttr, setText, toggleClass } from './dom';
-import { formatNumber } from './format';
+import { formatTex } from './format';
 import { NumberSlot } from './number';
 import type { PageContext, Panel } from './panel';
 
@@ -114,11 +114,7 @@ export class KeyStrip implements Panel {
   }
 }
 
-const tx = (x: number, digits: number) =>
-  formatNumber(x, digits)
-    .replace('−', '-')
-    .replace(/×10\^(-?\d+)/, '\\times 10^{$1}')
-    .replace('—', '\\text{---}');
+const tx = formatTex;
 
 /** The current values as a LaTeX aligned block, ready to paste into a slide. */
 export function valuesAsLatex(model: Model): string {
@@ -180,10 +176,14 @@ export class Header implements Panel {
       b.addEventListener('click', onClick);
       return b;
     };
-    this.lectureBtn = button('Lecture type', 'Large type and high contrast for a projector', () => {
-      page.state.lecture = !page.state.lecture;
-      page.changed(true);
-    });
+    this.lectureBtn = button(
+      'Projector mode',
+      'Large type and high contrast, for a projector in a lecture hall',
+      () => {
+        page.state.lecture = !page.state.lecture;
+        page.changed(true);
+      },
+    );
     const bar = h(
       'div',
       { class: 'share', role: 'group', 'aria-label': 'Share and export' },

@@ -6,9 +6,19 @@
 // owner (`onMove`) so it schedules a frame; picking is done in screen space
 // against the handles' projected positions, so nothing allocates per pointer move.
 
-import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector2, Vector3 } from 'three';
+import {
+  Mesh,
+  MeshBasicMaterial,
+  Plane,
+  Raycaster,
+  SphereGeometry,
+  Vector2,
+  Vector3,
+  type PerspectiveCamera,
+} from 'three';
 import type { AppState } from '../state/state';
-import { COLORS, type SceneView } from './view';
+import type { LabelLayer } from './labels';
+import { COLORS, INSET, MAIN, type SceneView } from './view';
 
 export type HandleKey = 'e' | 'dTip' | 'center' | 'radius' | 'a' | 'b' | 'c';
 export const HANDLE_KEYS: readonly HandleKey[] = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c'];
@@ -28,6 +38,7 @@ export interface HandleCallbacks {
 }
 
 const scratch = { x: 0, y: 0 };
+const inset = { x: 0, y: 0, w: 0, h: 0 };
 
 export class Handles {
   readonly meshes: Record<HandleKey, Mesh>;
@@ -56,7 +67,7 @@ export class Handles {
     const make = (color: number) => {
       const m = new Mesh(geo, new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.9 }));
       m.renderOrder = 10;
-      view.scene.add(m);
+      view.world.add(m);
       return m;
     };
     this.meshes = {
@@ -83,14 +94,16 @@ export class Handles {
     return this.dragging;
   }
 
-  /** World position of a handle from the state. */
+  /** World position of a handle from the state (the tip of d where it is drawn: e + d times the view's scale for d). */
   position(key: HandleKey, out: Vector3): Vector3 {
     const s = this.state;
     switch (key) {
       case 'e':
         return out.set(s.e.x, s.e.y, s.e.z);
-      case 'dTip':
-        return out.set(s.e.x + s.d.x, s.e.y + s.d.y, s.e.z + s.d.z);
+      case 'dTip': {
+        const k = this.view.dScale;
+        return out.set(s.e.x + k * s.d.x, s.e.y + k * s.d.y, s.e.z + k * s.d.z);
+      }
       case 'center':
         return out.set(s.center.x, s.center.y, s.center.z);
       case 'radius':
@@ -100,18 +113,47 @@ export class Handles {
     }
   }
 
-  /** Places and sizes the handle meshes (constant size on screen). */
+  /** Places the handle meshes and shows those of the shown primitives. */
   update(): void {
-    const cam = this.view.camera;
-    const perPx = (2 * Math.tan((cam.fov * Math.PI) / 360)) / this.view.height;
     for (const k of HANDLE_KEYS) {
       const m = this.meshes[k];
       this.position(k, m.position);
-      const vis = this.visible(k);
-      m.visible = vis;
+      m.visible = this.visible(k);
+    }
+  }
+
+  /** Sizes the handles for one view's camera (HANDLE_PX on screen): the view calls it before each pass. */
+  sizeFor(cam: PerspectiveCamera, heightPx: number): void {
+    const perPx = (2 * Math.tan((cam.fov * Math.PI) / 360)) / heightPx;
+    for (const k of HANDLE_KEYS) {
+      const m = this.meshes[k];
       const big = k === this.hover || k === this.dragging ? 1.5 : 1;
       m.scale.setScalar(m.position.distanceTo(cam.position) * perPx * HANDLE_PX * big);
     }
+  }
+
+  /** Each visible handle as a disc no label may cover (its hover size and a little room). */
+  addObstacles(labels: LabelLayer): void {
+    for (const k of HANDLE_KEYS) {
+      if (!this.visible(k)) continue;
+      if (!this.onScreen(k, scratch)) continue;
+      labels.disc(scratch.x, scratch.y, HANDLE_PX * 1.5 + 2);
+    }
+  }
+
+  /**
+   * A handle's position on the canvas (CSS px) in the view that draws it;
+   * false when it is behind that view's camera, or (in the main view) under
+   * the inset.
+   */
+  private onScreen(k: HandleKey, out: { x: number; y: number }): boolean {
+    const pass = this.view.passOf(k);
+    if (!this.view.toScreen(this.position(k, this.pos), out, pass)) return false;
+    if (pass === MAIN && this.view.insetRect(inset)) {
+      const r = inset;
+      if (out.x >= r.x && out.x <= r.x + r.w && out.y >= r.y && out.y <= r.y + r.h) return false;
+    }
+    return true;
   }
 
   private visible(k: HandleKey): boolean {
@@ -127,7 +169,7 @@ export class Handles {
     let bestD = PICK_PX;
     for (const k of HANDLE_KEYS) {
       if (!this.visible(k)) continue;
-      if (!this.view.toScreen(this.position(k, this.pos), scratch)) continue;
+      if (!this.onScreen(k, scratch)) continue;
       const dd = Math.hypot(scratch.x - x, scratch.y - y);
       // Ties go to the later handle: the d tip and vertices sit on top of e's line.
       if (dd <= bestD) {
@@ -140,7 +182,7 @@ export class Handles {
 
   /** Screen position of a handle (for tests and for keyboard focus rings). */
   screenPosition(key: HandleKey): { x: number; y: number } {
-    this.view.toScreen(this.position(key, this.pos), scratch);
+    this.view.toScreen(this.position(key, this.pos), scratch, this.view.passOf(key));
     return { x: scratch.x, y: scratch.y };
   }
 
@@ -152,9 +194,11 @@ export class Handles {
     return [(ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy];
   }
 
+  /** The pointer's ray at canvas point (x, y), through the camera of the view that draws the dragged handle. */
   private setRay(x: number, y: number): void {
-    this.ndc.set((x / this.view.width) * 2 - 1, 1 - (y / this.view.height) * 2);
-    this.ray.setFromCamera(this.ndc, this.view.camera);
+    const pass = this.view.passOf(this.dragging ?? 'e');
+    this.view.pointerNdc(x, y, pass, this.ndc);
+    this.ray.setFromCamera(this.ndc, this.view.passCamera(pass));
   }
 
   private readonly down = (ev: PointerEvent) => {
@@ -169,10 +213,11 @@ export class Handles {
     this.view.canvas.setPointerCapture(ev.pointerId);
     this.view.controls.enabled = false;
     this.position(k, this.start);
-    this.view.camera.getWorldDirection(this.forward);
+    const cam = this.view.passCamera(this.view.passOf(k));
+    cam.getWorldDirection(this.forward);
     this.plane.setFromNormalAndCoplanarPoint(this.forward, this.start);
     // Shift-drags move along the line of sight through the handle, so it stays under the pointer.
-    this.sight.subVectors(this.start, this.view.camera.position).normalize();
+    this.sight.subVectors(this.start, cam.position).normalize();
     this.startY = y;
     this.shift = ev.shiftKey;
     this.cb.onDragStart(k);
@@ -206,9 +251,11 @@ export class Handles {
       p.copy(this.start).addScaledVector(this.axis, s);
     } else if (ev.shiftKey || this.shift) {
       // Along the view direction (the line of sight): pixels dragged up move it away.
-      const cam = this.view.camera;
+      const pass = this.view.passOf(this.dragging);
+      const cam = this.view.passCamera(pass);
       const dist = this.start.distanceTo(cam.position);
-      const worldPerPx = (2 * dist * Math.tan((cam.fov * Math.PI) / 360)) / this.view.height;
+      const heightPx = pass === INSET && this.view.insetRect(inset) ? inset.h : this.view.height;
+      const worldPerPx = (2 * dist * Math.tan((cam.fov * Math.PI) / 360)) / heightPx;
       p.copy(this.start).addScaledVector(this.sight, (this.startY - y) * worldPerPx);
     } else if (this.ray.ray.intersectPlane(this.plane, p) === null) {
       return;
@@ -219,7 +266,7 @@ export class Handles {
       // Clean the binary noise of k·0.1 so typed and dragged values agree.
       p.set(Number(p.x.toFixed(10)), Number(p.y.toFixed(10)), Number(p.z.toFixed(10)));
     }
-    if (moveHandle(this.state, this.dragging, p)) this.cb.onMove(this.dragging);
+    if (moveHandle(this.state, this.dragging, p, this.view.dScale)) this.cb.onMove(this.dragging);
   };
 
   private readonly up = (ev: PointerEvent) => {
@@ -241,15 +288,22 @@ export class Handles {
 
 /**
  * Writes a handle's new world position p to the state; false when the state
- * refused it (d would be the zero vector, R not positive).
+ * refused it (d would be the zero vector, R not positive). The tip of d is
+ * drawn at e + dScale·d (the view lengthens a d too short to see), so
+ * d = (tip − e)/dScale.
  */
-export function moveHandle(state: AppState, key: HandleKey, p: { x: number; y: number; z: number }): boolean {
+export function moveHandle(
+  state: AppState,
+  key: HandleKey,
+  p: { x: number; y: number; z: number },
+  dScale = 1,
+): boolean {
   switch (key) {
     case 'dTip': {
-      // d = tip − e; never the zero vector.
-      const dx = p.x - state.e.x,
-        dy = p.y - state.e.y,
-        dz = p.z - state.e.z;
+      // d = (tip − e)/dScale; never the zero vector.
+      const dx = (p.x - state.e.x) / dScale,
+        dy = (p.y - state.e.y) / dScale,
+        dz = (p.z - state.e.z) / dScale;
       if (dx === 0 && dy === 0 && dz === 0) return false;
       put(state.d, dx, dy, dz);
       return true;

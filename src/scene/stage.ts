@@ -20,13 +20,19 @@ export class Stage {
   readonly handles: Handles;
   /** Until the user moves the camera, each resize frames the scene anew. */
   private framed = false;
+  /** Frame the camera on the next update (the model then holds the new framing). */
+  private pendingFrame = true;
+  /** The type-size modes last seen (lecture, embed, step): a change makes the labels measure themselves again. */
+  private lecture = false;
+  private embed = false;
+  private stepping = false;
   /** How much a slide deck scales this page (postMessage({ raylab: 'scale', scale })). */
   private embedScale = 1;
 
   private constructor(
     private readonly container: HTMLElement,
     private readonly message: HTMLElement,
-    private readonly state: AppState,
+    state: AppState,
     hooks: StageHooks,
   ) {
     const view = (this.view = new SceneView(container));
@@ -51,6 +57,8 @@ export class Stage {
       },
       onHover: () => hooks.schedule(false),
     });
+    view.beforePass = (cam, heightPx) => this.handles.sizeFor(cam, heightPx);
+    view.handleObstacles = (labels) => this.handles.addObstacles(labels);
     view.controls.addEventListener('change', () => hooks.schedule(true));
     view.controls.addEventListener('start', () => (this.framed = true));
     const resize = () => {
@@ -108,16 +116,28 @@ export class Stage {
       Math.max(1, Math.floor(el.offsetHeight || r.height)),
       (window.devicePixelRatio || 1) * onScreen * this.embedScale,
     );
-    if (!this.framed) this.view.frame(this.state);
+    if (!this.framed) this.pendingFrame = true;
   }
 
-  /** Points the camera at the scene (after a preset or a new link). */
+  /** Points the camera at the scene on the next frame (after a preset or a new link), when the model has its framing. */
   frame(): void {
-    this.view.frame(this.state);
+    this.pendingFrame = true;
   }
 
   update(model: Model): void {
     this.view.update(model);
+    const s = model.state;
+    if (s.lecture !== this.lecture || s.embed !== this.embed || s.step > 0 !== this.stepping) {
+      this.lecture = s.lecture;
+      this.embed = s.embed;
+      this.stepping = s.step > 0;
+      this.view.remeasure();
+    }
+    if (this.pendingFrame) {
+      this.pendingFrame = false;
+      this.handles.update();
+      this.view.frame(model);
+    }
   }
 
   render(): void {

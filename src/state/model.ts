@@ -7,6 +7,7 @@
 // call: nothing is allocated per call (docs/architecture.md).
 
 import {
+  REASONS,
   computeSlips,
   createSlips,
   createSphereTrace,
@@ -29,7 +30,10 @@ import {
   type TriangleTrace,
   type Vec3,
 } from '../math';
+import { toIntegers } from '../math/exact';
+import { DEGENERATE } from '../math/validate';
 import { sphereCase, triangleCase, type Case, type SphereCaseId, type TriangleCaseId } from './cases';
+import { computeFraming, createFraming, type Framing } from './framing';
 import { defaultState, type AppState } from './state';
 
 /** One condition of the inside test: passed, failed, or not evaluated (no plane hit). */
@@ -47,7 +51,23 @@ export interface SphereModel {
   rootPoints: [Vec3, Vec3];
   /** The unit outward normal (p − c)/R at each root. */
   rootNormals: [Vec3, Vec3];
+  /** f = e − c, the vector the substitution names. */
+  f: Vec3;
+  /** What the discriminant says, before the roots are found: no real root, one double root, two. */
+  roots: 'none' | 'double' | 'two';
+  /**
+   * The hit's normal came out (0, 0, 0): p = e + t d rounded onto the centre,
+   * which no point of the sphere can be — t is wrong in this precision.
+   */
+  zeroNormal: boolean;
+  /** The chosen precision does not exist for the chosen method: it ran in the trace's precision instead. */
+  precisionFallback: boolean;
 }
+
+/** Where a ray with M = 0 runs: parallel to the plane and off it, or in the plane itself. */
+export type PlaneCase = 'crosses' | 'parallel' | 'in-plane';
+/** Where a triangle hit lies: inside, on an edge (named by its ends) or at a vertex. */
+export type HitPlace = 'interior' | 'edge-ab' | 'edge-bc' | 'edge-ca' | 'vertex-a' | 'vertex-b' | 'vertex-c';
 
 export interface TriangleModel {
   /** The chosen method and precision. */
@@ -61,6 +81,13 @@ export interface TriangleModel {
   planePoint: Vec3;
   /** The inside test on the chosen method's β, γ, tPlane, each passed, failed or not evaluated. */
   checks: { beta: Check; gamma: Check; sum: Check; range: Check; face: Check };
+  /** The chosen method found no plane hit (M = 0): is the ray in the plane or beside it? ('crosses' otherwise.) */
+  plane: PlaneCase;
+  /** A hit of the chosen method: where on the triangle, by its own β, γ ('interior' otherwise). */
+  place: HitPlace;
+  /** The vertices are collinear: Shirley's a..l and M are still shown (M = 0 for every ray). */
+  degenerate: boolean;
+  precisionFallback: boolean;
 }
 
 /** The inputs as the math reads them: the state's own vectors, and the options of each trace. */
@@ -83,6 +110,8 @@ export interface Model {
   triangle: TriangleModel;
   /** The classic mistakes, for the current ray (src/math/slips.ts). */
   slips: Slips;
+  /** How the 3D view frames the scene at its scale (src/state/framing.ts). */
+  framing: Framing;
 }
 
 const nan3 = (): Vec3 => ({ x: NaN, y: NaN, z: NaN });
@@ -110,6 +139,10 @@ export function createModel(): Model {
       errorUlps: NaN,
       rootPoints: [nan3(), nan3()],
       rootNormals: [nan3(), nan3()],
+      f: nan3(),
+      roots: 'none',
+      zeroNormal: false,
+      precisionFallback: false,
     },
     triangle: {
       trace: createTriangleTrace(),
@@ -119,8 +152,13 @@ export function createModel(): Model {
       errorUlps: NaN,
       planePoint: nan3(),
       checks: { beta: null, gamma: null, sum: null, range: null, face: null },
+      plane: 'crosses',
+      place: 'interior',
+      degenerate: false,
+      precisionFallback: false,
     },
     slips: createSlips(),
+    framing: createFraming(),
   };
   return computeModel(state, model);
 }
@@ -157,6 +195,14 @@ export function computeModel(s: AppState, model: Model): Model {
   traceSphere(ray, sphere, o.sphereExactOptions, sm.exact);
   sm.case = sphereCase(sm.trace);
   sm.errorUlps = errorUlps(sm.trace, sm.exact);
+  sm.precisionFallback = sm.trace.precision !== s.precision;
+  sm.f.x = s.e.x - s.center.x;
+  sm.f.y = s.e.y - s.center.y;
+  sm.f.z = s.e.z - s.center.z;
+  const disc = sm.trace.discriminant;
+  sm.roots = disc > 0 ? 'two' : disc === 0 ? 'double' : 'none';
+  const n = sm.trace.normal;
+  sm.zeroNormal = sm.trace.hit && n.x === 0 && n.y === 0 && n.z === 0;
   for (let i = 0; i < 2; i++) {
     const t = i === 0 ? sm.trace.t0 : sm.trace.t1;
     const p = sm.rootPoints[i],
@@ -184,9 +230,17 @@ export function computeModel(s: AppState, model: Model): Model {
   traceTriangle(ray, triangle, o.triangleOptions, tm.trace);
   traceTriangle(ray, triangle, o.cramerOptions, tm.cramer);
   traceTriangle(ray, triangle, o.triangleExactOptions, tm.exact);
-  tm.case = triangleCase(tm.trace);
-  tm.errorUlps = errorUlps(tm.trace, tm.exact);
+  tm.precisionFallback = tm.trace.precision !== s.precision;
+  // A degenerate triangle: the cramer trace is invalid and keeps no entries;
+  // Shirley's a..l and M are what the kernel computes all the same (M = 0 for
+  // every ray), so the panel can show why there is no unique solution.
+  tm.degenerate = tm.cramer.invalid === REASONS[DEGENERATE];
+  if (tm.degenerate) cramerEntries(s, tm.cramer);
   const t = tm.trace;
+  tm.plane = Number.isFinite(t.tPlane) || t.invalid !== undefined ? 'crosses' : inPlane(s) ? 'in-plane' : 'parallel';
+  tm.place = t.hit ? hitPlace(t.beta, t.gamma, t.alpha) : 'interior';
+  tm.case = triangleCase(t, tm.plane, tm.place);
+  tm.errorUlps = errorUlps(tm.trace, tm.exact);
   rayPoint(tm.planePoint, s.e, s.d, t.tPlane);
   const planeOk = Number.isFinite(t.tPlane) && t.invalid === undefined;
   const c = tm.checks;
@@ -197,7 +251,116 @@ export function computeModel(s: AppState, model: Model): Model {
   c.face = planeOk ? !t.culled : null;
 
   computeSlips(ray, sphere, triangle, sm.trace, tm.cramer, s.tMin, model.slips);
+  computeFraming(s, sm.exact.hit ? sm.exact.t : NaN, model.framing);
   return model;
+}
+
+const RAY = new Float64Array(6);
+const PRIM = new Float64Array(9);
+const OUT = new Float64Array(1);
+const STEPS = createTriangleTrace();
+
+/** Shirley's a..l and M as the cramer kernel computes them, written into `to` (its verdict left as it was). */
+function cramerEntries(s: AppState, to: TriangleTrace): void {
+  RAY[0] = s.e.x;
+  RAY[1] = s.e.y;
+  RAY[2] = s.e.z;
+  RAY[3] = s.d.x;
+  RAY[4] = s.d.y;
+  RAY[5] = s.d.z;
+  PRIM[0] = s.a.x;
+  PRIM[1] = s.a.y;
+  PRIM[2] = s.a.z;
+  PRIM[3] = s.b.x;
+  PRIM[4] = s.b.y;
+  PRIM[5] = s.b.z;
+  PRIM[6] = s.c.x;
+  PRIM[7] = s.c.y;
+  PRIM[8] = s.c.z;
+  TRIANGLE_REGISTRY.cramer.kernels.float64!(RAY, PRIM, OUT, 1, s.tMin, s.tMax, false, STEPS);
+  to.a = STEPS.a;
+  to.b = STEPS.b;
+  to.c = STEPS.c;
+  to.d = STEPS.d;
+  to.e = STEPS.e;
+  to.f = STEPS.f;
+  to.g = STEPS.g;
+  to.h = STEPS.h;
+  to.i = STEPS.i;
+  to.j = STEPS.j;
+  to.k = STEPS.k;
+  to.l = STEPS.l;
+  to.M = STEPS.M;
+}
+
+/**
+ * Where a hit lies by the method's own β, γ, α — the numbers the panel shows:
+ * β = 0 puts it on the edge c–a (the side without b), γ = 0 on a–b, α = 0
+ * (β + γ = 1) on b–c; two of them at the vertex they share.
+ */
+function hitPlace(beta: number, gamma: number, alpha: number): HitPlace {
+  const onCA = beta === 0,
+    onAB = gamma === 0,
+    onBC = alpha === 0 || beta + gamma === 1;
+  if (onCA && onAB) return 'vertex-a';
+  if (onAB && onBC) return 'vertex-b';
+  if (onCA && onBC) return 'vertex-c';
+  if (onBC) return 'edge-bc';
+  if (onCA) return 'edge-ca';
+  if (onAB) return 'edge-ab';
+  return 'interior';
+}
+
+/** Shewchuk's orient3d error bound (Adaptive Precision Floating-Point Arithmetic, 1997): (7 + 56u)·u, u = 2⁻⁵³. */
+const ORIENT_BOUND = (7 + 56 * 2 ** -53) * 2 ** -53;
+
+/**
+ * Does e lie in the triangle's plane — (e − a)·((b − a) × (c − a)) = 0
+ * exactly? In doubles with Shewchuk's bound first: a determinant larger than
+ * the bound times its permanent has its sign for certain. Only a ray within
+ * rounding of the plane (or in it) reaches the exact test, in BigInt.
+ */
+function inPlane(s: AppState): boolean {
+  const { e, a, b, c } = s;
+  const ux = b.x - a.x,
+    uy = b.y - a.y,
+    uz = b.z - a.z;
+  const vx = c.x - a.x,
+    vy = c.y - a.y,
+    vz = c.z - a.z;
+  const wx = e.x - a.x,
+    wy = e.y - a.y,
+    wz = e.z - a.z;
+  const det = wx * (uy * vz - uz * vy) + wy * (uz * vx - ux * vz) + wz * (ux * vy - uy * vx);
+  const perm =
+    Math.abs(wx) * (Math.abs(uy * vz) + Math.abs(uz * vy)) +
+    Math.abs(wy) * (Math.abs(uz * vx) + Math.abs(ux * vz)) +
+    Math.abs(wz) * (Math.abs(ux * vy) + Math.abs(uy * vx));
+  if (Math.abs(det) > ORIENT_BOUND * perm) return false;
+  const [Ax, Ay, Az, Bx, By, Bz, Cx, Cy, Cz, Ex, Ey, Ez] = toIntegers([
+    a.x,
+    a.y,
+    a.z,
+    b.x,
+    b.y,
+    b.z,
+    c.x,
+    c.y,
+    c.z,
+    e.x,
+    e.y,
+    e.z,
+  ]).ints;
+  const Ux = Bx - Ax,
+    Uy = By - Ay,
+    Uz = Bz - Az;
+  const Vx = Cx - Ax,
+    Vy = Cy - Ay,
+    Vz = Cz - Az;
+  const Wx = Ex - Ax,
+    Wy = Ey - Ay,
+    Wz = Ez - Az;
+  return Wx * (Uy * Vz - Uz * Vy) + Wy * (Uz * Vx - Ux * Vz) + Wz * (Ux * Vy - Uy * Vx) === 0n;
 }
 
 function copy(to: Vec3, from: Vec3): void {

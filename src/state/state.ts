@@ -186,12 +186,18 @@ export const SCHEMA = {
     control: { kind: 'text', label: 'tMin' },
   }),
   /** Hits count for t ≤ tMax; +∞ by default (then left out of links). */
-  tMax: num('tMax', Infinity, { min: -COORD_LIMIT, max: COORD_LIMIT, infinite: true, atLeast: 'tMin' }),
+  tMax: num('tMax', Infinity, {
+    min: -COORD_LIMIT,
+    max: COORD_LIMIT,
+    infinite: true,
+    atLeast: 'tMin',
+    control: { kind: 'text', label: 'tMax' },
+  }),
   /** Step mode: the derivation one step at a time; 0 shows everything. */
   step: num('step', 0, { min: 0, max: STEPS.length, integer: true }),
   /** Embed mode: the canvas and its key strip only. */
   embed: flag('embed'),
-  /** Lecture theme: large type and high contrast. */
+  /** Projector mode (the URL's lecture=1): large type and high contrast. */
   lecture: flag('lecture'),
 };
 

@@ -126,20 +126,76 @@ describe('each case name, on a scene that produces it', () => {
 
   const triangle: [TriangleCaseId, string, AppState][] = [
     ['inside', 'the interior', preset('tri-inside')],
-    ['inside', 'an edge (closed triangle)', preset('edge')],
-    ['inside', 'a vertex', preset('vertex')],
+    ['edge', 'an edge (closed triangle)', preset('edge')],
+    ['vertex', 'a vertex', preset('vertex')],
     ['inside', 'the back face, not culled', preset('back-face')],
     ['culled', 'the back face, culled', preset('back-face', (s) => (s.cullBackfaces = true))],
     ['parallel', 'a parallel ray', preset('parallel')],
-    ['parallel', 'a ray in the plane', preset('in-plane')],
+    ['in-plane', 'a ray in the plane', preset('in-plane')],
     ['outside', 'beside the triangle', preset('tri-inside', (s) => (s.e.x = 5))],
     ['behind', 'the triangle behind e', preset('tri-inside', (s) => (s.d.z = 1))],
     ['behind', 'the hit beyond tMax = 3 (t = 4)', preset('tri-inside', (s) => (s.tMax = 3))],
-    ['invalid', 'collinear vertices', preset('tri-inside', (s) => Object.assign(s.c, { x: 5, y: -1 }))],
+    ['degenerate', 'collinear vertices', preset('tri-inside', (s) => Object.assign(s.c, { x: 5, y: -1 }))],
+    ['invalid', 'a NaN coordinate', preset('tri-inside', (s) => (s.a.x = NaN))],
   ];
   test.each(triangle)('triangle %s: %s', (id, _what, s) => {
     const m = computeModel(s, createModel());
     expect(m.triangle.case.id).toBe(id);
+  });
+
+  test('edge and vertex hits are named by their own β, γ: edge b–c (β + γ = 1), vertex b (β = 1, γ = 0), vertex a, edges c–a and a–b', () => {
+    // The triangle presets: β = (x + 1)/3, γ = (y + 1)/3 on the plane z = −3.
+    const at = (x: number, y: number) =>
+      computeModel(
+        preset('tri-inside', (s) => ((s.e.x = x), (s.e.y = y))),
+        createModel(),
+      );
+    expect(at(0.5, 0.5).triangle.place).toBe('edge-bc');
+    expect(at(0.5, 0.5).triangle.case.text).toMatch(/^On edge b–c: β \+ γ = 1 — a hit on the front face/);
+    expect(at(2, -1).triangle.place).toBe('vertex-b');
+    expect(at(2, -1).triangle.case.text).toMatch(/^At vertex b: β = 1, γ = 0/);
+    expect(at(-1, -1).triangle.place).toBe('vertex-a');
+    expect(at(-1, 2).triangle.place).toBe('vertex-c');
+    expect(at(-1, 0).triangle.place).toBe('edge-ca');
+    expect(at(0, -1).triangle.place).toBe('edge-ab');
+    expect(at(0, 0).triangle.place).toBe('interior');
+    // One inside test, written the same way in every banner.
+    expect(at(0, 0).triangle.case.text).toContain('β ≥ 0, γ ≥ 0, β + γ ≤ 1');
+    expect(at(5, 0).triangle.case.text).toContain('β ≥ 0, γ ≥ 0, β + γ ≤ 1');
+  });
+
+  test('M = 0 is told apart: parallel and off the plane, or in the plane (decided exactly)', () => {
+    const off = computeModel(preset('parallel'), createModel()).triangle;
+    expect([off.plane, off.trace.M, off.case.id]).toEqual(['parallel', NaN, 'parallel']);
+    expect(off.case.text).toMatch(/never meets the plane/);
+    const inPlane = computeModel(preset('in-plane'), createModel()).triangle;
+    expect([inPlane.plane, inPlane.case.id]).toEqual(['in-plane', 'in-plane']);
+    expect(inPlane.case.text).toMatch(/lies in the triangle’s plane/);
+    expect(inPlane.case.text).not.toMatch(/never/);
+    // One ulp off the plane z = −3 is off it: parallel, not in the plane.
+    const ulpOff = computeModel(
+      preset('in-plane', (s) => (s.e.z = -3 + 2 ** -51)),
+      createModel(),
+    ).triangle;
+    expect(ulpOff.plane).toBe('parallel');
+    // A crossing ray is neither.
+    expect(computeModel(preset('tri-inside'), createModel()).triangle.plane).toBe('crosses');
+  });
+
+  test('a degenerate triangle keeps Shirley’s a..l and M (M = 0), and says why there is no unique solution', () => {
+    // a = (−1, −1, −3), b = (2, −1, −3), c = (5, −1, −3): collinear; e = (0, 0, 1), d = (0, 0, −1).
+    const m = computeModel(
+      preset('tri-inside', (s) => Object.assign(s.c, { x: 5, y: -1 })),
+      createModel(),
+    ).triangle;
+    expect(m.degenerate).toBe(true);
+    expect(m.cramer.invalid).toMatch(/degenerate/);
+    expect(m.trace.hit).toBe(false);
+    // a = xa − xb, b = ya − yb, c = za − zb; d, e, f = a − c; g, h, i = d; j, k, l = a − e.
+    const { a, b, c, d, e, f, g, h, i, j, k, l, M } = m.cramer;
+    expect([a, b, c, d, e, f, g, h, i, j, k, l]).toEqual([-3, 0, 0, -6, 0, 0, 0, 0, -1, -1, -1, -4]);
+    expect(M).toBe(0);
+    expect(m.case.text).toMatch(/collinear.*M = 0 for every ray.*no unique solution/);
   });
 
   test('the inside test is checked against [tMin, tMax]', () => {
@@ -159,6 +215,25 @@ describe('each case name, on a scene that produces it', () => {
   });
 });
 
+test('the model’s derived values: f = e − c, what Δ says, a zero normal, the precision that ran', () => {
+  const m = computeModel(defaultState(), createModel());
+  expect(m.sphere.f).toEqual({ x: -4, y: 1, z: 3 });
+  expect(m.sphere.roots).toBe('two');
+  expect(computeModel(preset('tangent'), createModel()).sphere.roots).toBe('double');
+  expect(computeModel(preset('miss'), createModel()).sphere.roots).toBe('none');
+  expect(m.sphere.zeroNormal).toBe(false);
+  expect(m.sphere.precisionFallback).toBe(false);
+  // The float32 tiny far sphere: textbook grazes through the centre, p rounds onto c and n = (0, 0, 0).
+  const s = defaultState();
+  applyHardCase(
+    s,
+    HARD_CASES.find((c) => c.id === 'hc-tiny-far-32')!,
+  );
+  const z = computeModel(s, createModel()).sphere;
+  expect(z.trace.normal).toEqual({ x: 0, y: 0, z: 0 });
+  expect(z.zeroNormal).toBe(true);
+});
+
 test('a method with no float32 version (robust, exact) runs in float64 instead of throwing', () => {
   const s = defaultState();
   s.precision = 'float32';
@@ -169,6 +244,7 @@ test('a method with no float32 version (robust, exact) runs in float64 instead o
   expect([m.triangle.trace.method, m.triangle.trace.precision]).toEqual(['exact', 'float64']);
   expect(m.sphere.trace.t).toBe(5 / 3);
   expect(m.triangle.trace.t).toBe(4.2);
+  expect([m.sphere.precisionFallback, m.triangle.precisionFallback]).toEqual([true, true]);
   s.sphereMethod = 'textbook';
   expect(computeModel(s, m).sphere.trace.precision).toBe('float32');
 });
