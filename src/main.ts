@@ -118,9 +118,15 @@ function schedule(stateChanged: boolean): void {
   if (frame === 0) frame = requestAnimationFrame(tick);
 }
 
-/** Embed, lecture and step mode, and which primitives are shown, as classes the CSS reads. */
+let slotDigits = -1;
+/** Embed, lecture and step mode, which primitives are shown, and the number slots' width, for the CSS. */
 function applyModes(): void {
   const root = document.documentElement;
+  if (state.digits !== slotDigits) {
+    // A number's slot: its digits, a sign and a point (src/style.css, .num).
+    slotDigits = state.digits;
+    root.style.setProperty('--num-ch', String(slotDigits + 3));
+  }
   document.body.dataset.view = state.view;
   root.dataset.stepPanel = state.step > 0 ? STEPS[state.step - 1].panel : '';
   root.classList.toggle('embed', state.embed);
@@ -135,12 +141,13 @@ function tick(): void {
   if (stateDirty) {
     stateDirty = false;
     computeModel(state, model);
+    // The modes first: step mode's scrolling (StepRows) measures the rows as the modes lay them out.
+    applyModes();
     stage?.update(model);
     for (const p of panels) {
       p.update(model);
       p.applyStep?.(state.step);
     }
-    applyModes();
   }
   stage?.render();
   if (retraced) frameMs[frameCount++ % frameMs.length] = performance.now() - t0;
@@ -196,5 +203,16 @@ startScene().then(() => {
     const api = window.raylab as { ready: boolean; readyAt: number };
     api.readyAt = performance.now();
     api.ready = true;
+    // A deck loads its figures one after another: this one is done (src/deck/deck.ts).
+    if (window.parent !== window) window.parent.postMessage({ raylab: 'ready' }, '*');
   });
+});
+
+// In a slide deck, Esc hands the keyboard back to the deck (its slide 1 says so).
+window.addEventListener('keydown', (ev) => {
+  if (ev.key !== 'Escape' || window.parent === window || ev.defaultPrevented) return;
+  const t = ev.target as HTMLElement | null;
+  if (t?.closest?.('input, select, textarea, form')) return; // Esc closes the value editor first
+  (document.activeElement as HTMLElement | null)?.blur?.();
+  window.parent.postMessage({ raylab: 'escape' }, '*');
 });

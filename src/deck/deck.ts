@@ -1,6 +1,15 @@
-// An example lecture deck (reveal.js, from npm) embedding three states of the
-// page. Each figure is an iframe in embed mode; the deck tells each one how
-// much it is scaled, so its canvas is drawn at on-screen resolution.
+// An example lecture deck (reveal.js, from npm) embedding states of the
+// page. Each figure is an iframe in embed mode, loaded only when its slide is
+// near: the current slide's figure first, and the neighbours' once it is
+// ready — so the deck opens with one figure loading, not all of them at once
+// (issue 10: three figures loading together blocked the main thread ~4.5 s).
+// A figure once loaded stays loaded (reveal's own data-src lazy loading
+// unloads frames, which would throw away what the reader dragged). Idle
+// figures do no work: the page draws only when its state changes.
+//
+// The deck tells each figure how much it is scaled, so its canvas is drawn at
+// on-screen resolution; a figure that has the keyboard hands it back on Esc
+// ({ raylab: 'escape' }), as slide 1 promises.
 import Reveal from 'reveal.js';
 import 'reveal.js/reveal.css';
 import 'reveal.js/theme/white.css';
@@ -17,31 +26,96 @@ const deck = new Reveal({
   backgroundTransition: still ? 'none' : 'fade',
 });
 
-function frames(): HTMLIFrameElement[] {
-  return Array.from(document.querySelectorAll<HTMLIFrameElement>('.reveal iframe'));
+/** How many slides away a figure loads (1: the next and the previous slide's). */
+const NEAR = 1;
+/**
+ * A figure that has not said it is ready after this long (no WebGL, an error)
+ * stops holding up the next one. Only a fallback: a figure says when it is
+ * ready, and the next starts then.
+ */
+const GIVE_UP_MS = 15_000;
+
+interface Figure {
+  frame: HTMLIFrameElement;
+  /** Its slide's index (horizontal). */
+  slide: number;
+  state: 'waiting' | 'loading' | 'ready';
 }
 
-function tellScale(): void {
+const slides = Array.from(document.querySelectorAll<HTMLElement>('.reveal .slides > section'));
+const figures: Figure[] = Array.from(document.querySelectorAll<HTMLIFrameElement>('.reveal iframe')).map((frame) => ({
+  frame,
+  slide: slides.indexOf(frame.closest<HTMLElement>('.slides > section')!),
+  state: 'waiting',
+}));
+
+/** When each figure started loading and was ready (performance.now(), for the tests and for the curious). */
+const times: { slide: number; loading: number; ready: number }[] = figures.map((f) => ({
+  slide: f.slide,
+  loading: NaN,
+  ready: NaN,
+}));
+
+function tellScale(f: Figure): void {
   const scale = deck.getScale?.() ?? 1;
-  for (const f of frames()) f.contentWindow?.postMessage({ raylab: 'scale', scale }, '*');
+  f.frame.contentWindow?.postMessage({ raylab: 'scale', scale }, '*');
 }
 
-// Load every figure up front (data-figure → src; not reveal's lazy data-src,
-// which unloads frames), so each is ready when its slide comes up.
-for (const f of frames()) {
-  const src = f.getAttribute('data-figure');
-  if (src) f.src = src;
-  f.addEventListener('load', tellScale);
+function load(f: Figure): void {
+  if (f.state !== 'waiting') return;
+  const src = f.frame.getAttribute('data-figure');
+  if (!src) return;
+  f.state = 'loading';
+  times[figures.indexOf(f)].loading = performance.now();
+  f.frame.addEventListener('load', () => tellScale(f));
+  f.frame.src = src;
+  setTimeout(() => {
+    if (f.state !== 'loading') return;
+    f.state = 'ready';
+    loadNear();
+  }, GIVE_UP_MS);
 }
+
+/**
+ * Loads what the current slide needs: the nearest waiting figure within NEAR
+ * slides, one at a time — the next starts when the one loading is ready.
+ */
+function loadNear(): void {
+  if (figures.some((f) => f.state === 'loading')) return;
+  const here = deck.getIndices().h;
+  const next = figures
+    .filter((f) => f.state === 'waiting' && Math.abs(f.slide - here) <= NEAR)
+    .sort((a, b) => Math.abs(a.slide - here) - Math.abs(b.slide - here) || a.slide - b.slide)[0];
+  if (next) load(next);
+}
+
+window.addEventListener('message', (ev) => {
+  const m = ev.data as { raylab?: string } | null;
+  const f = figures.find((x) => x.frame.contentWindow === ev.source);
+  if (!m || !f) return;
+  if (m.raylab === 'ready') {
+    f.state = 'ready';
+    times[figures.indexOf(f)].ready = performance.now();
+    tellScale(f);
+    loadNear();
+  } else if (m.raylab === 'escape') {
+    // The figure gives the keyboard back: focus leaves the frame, and the arrows drive the deck again.
+    f.frame.blur();
+    deck.getRevealElement()?.focus?.();
+  }
+});
 
 deck.initialize().then(() => {
-  deck.on('resize', tellScale);
-  tellScale();
+  deck.on('resize', () => figures.forEach(tellScale));
+  deck.on('slidechanged', loadNear);
+  loadNear();
 });
 
 declare global {
   interface Window {
     deck: unknown;
+    deckFigures: unknown;
   }
 }
 window.deck = deck;
+window.deckFigures = { times, states: () => figures.map((f) => f.state) };

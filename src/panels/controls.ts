@@ -5,6 +5,7 @@
 // checks (setFromText), so a control refuses exactly what a link refuses;
 // text typed by the user is parsed as a number, never as HTML.
 
+import { precisionsOf, SPHERE_REGISTRY, TRIANGLE_REGISTRY, type Vec3 } from '../math';
 import type { Model } from '../state/model';
 import { applyHardCase, applyPreset, HARD_CASES, PRESETS } from '../state/presets';
 import {
@@ -18,7 +19,8 @@ import {
   type StateKey,
 } from '../state/state';
 import { h, setAttr, setText, toggleClass } from './dom';
-import { formatNumber, fullValue } from './format';
+import { fullValue } from './format';
+import { NumberSlot, VectorSlot } from './number';
 import type { PageContext, Panel } from './panel';
 
 /** A value as a control shows it (+∞ as ∞, which the schema reads back). */
@@ -26,17 +28,50 @@ function shown(v: AppState[StateKey]): string {
   return v === Infinity ? '∞' : String(v);
 }
 
-/** The settings toolbar: one control per schema row that asks for one, in table order. */
+/**
+ * The settings toolbar: one control per schema row that asks for one, in
+ * table order. A method that has no version in the chosen precision (robust
+ * and exact exist in float64 only) says so in its option, and a notice under
+ * the toolbar says what runs instead — never "Invalid input" (issue 10).
+ */
 export class Settings implements Panel {
   readonly el: HTMLElement;
   private readonly inputs = new Map<StateKey, HTMLInputElement | HTMLSelectElement>();
   private readonly segments = new Map<StateKey, HTMLButtonElement[]>();
+  private readonly notice: HTMLElement;
+  /** Per method select: each option with its plain label and its label when the precision lacks it. */
+  private readonly methodOptions: {
+    kind: 'sphere' | 'triangle';
+    option: HTMLOptionElement;
+    method: string;
+    plain: string;
+    only: string;
+  }[] = [];
 
   constructor(private readonly page: PageContext) {
     this.el = h('div', { class: 'toolbar', role: 'group', 'aria-label': 'Settings', 'data-panel': 'settings' });
     for (const key of STATE_KEYS) {
       const k = keySpec(key);
       if (k.control && k.control.kind !== 'value') this.el.append(this.setting(key, k));
+    }
+    this.notice = h('p', { class: 'settings-notice hidden', role: 'status' });
+    this.el.append(this.notice);
+    for (const [key, kind] of [
+      ['sphereMethod', 'sphere'],
+      ['triangleMethod', 'triangle'],
+    ] as const) {
+      const select = this.inputs.get(key) as HTMLSelectElement;
+      for (const option of select.options) {
+        const method = option.value;
+        const precisions = precisionsOf(kind, method);
+        this.methodOptions.push({
+          kind,
+          option,
+          method,
+          plain: option.text,
+          only: `${option.text} (${precisions.join(', ')} only)`,
+        });
+      }
     }
   }
 
@@ -50,6 +85,22 @@ export class Settings implements Panel {
     }
     if (why) this.update();
     else this.page.changed(true);
+  }
+
+  private readonly notes = new Map<string, Map<string, string>>();
+  /** "robust (spheres) has no float32 version: it runs in float64." — made once per pair of methods. */
+  private fallbackNote(sphere: string, triangle: string): string {
+    let bySphere = this.notes.get(sphere);
+    if (bySphere === undefined) this.notes.set(sphere, (bySphere = new Map()));
+    let note = bySphere.get(triangle);
+    if (note === undefined) {
+      const who = [sphere && `${sphere} (spheres)`, triangle && `${triangle} (triangles)`]
+        .filter(Boolean)
+        .join(' and ');
+      note = `${who} ${sphere && triangle ? 'have' : 'has'} no ${this.page.state.precision} version: computed in float64 instead, and said so in the panel.`;
+      bySphere.set(triangle, note);
+    }
+    return note;
   }
 
   private setting(key: StateKey, k: AnyKey): HTMLElement {
@@ -96,9 +147,25 @@ export class Settings implements Panel {
     return h('label', { class: 'setting', for: id }, h('span', {}, label), input);
   }
 
-  /** Shows the state in the controls (no events fired). */
-  update(): void {
+  /** Shows the state in the controls (no events fired), and what runs where a precision is missing. */
+  update(model?: Model): void {
     const s = this.page.state;
+    for (const m of this.methodOptions) {
+      const registry = m.kind === 'sphere' ? SPHERE_REGISTRY : TRIANGLE_REGISTRY;
+      const has = (registry as Record<string, { kernels: Partial<Record<string, unknown>> }>)[m.method].kernels[
+        s.precision
+      ];
+      const text = has ? m.plain : m.only;
+      if (m.option.text !== text) m.option.text = text;
+    }
+    if (model) {
+      const sp = model.sphere.precisionFallback,
+        tp = model.triangle.precisionFallback;
+      const note =
+        sp || tp ? this.fallbackNote(sp ? model.sphere.trace.method : '', tp ? model.triangle.trace.method : '') : '';
+      setText(this.notice, note);
+      toggleClass(this.notice, 'hidden', note === '');
+    }
     for (const [key, buttons] of this.segments) {
       const v = String(s[key]);
       for (const b of buttons) setAttr(b, 'aria-pressed', String(b.getAttribute('data-option') === v));
@@ -111,22 +178,38 @@ export class Settings implements Panel {
   }
 }
 
-/** Keyboard handles: Tab to one, arrows nudge it (Shift for ×10), PageUp/PageDown for z. */
-const NUDGE: { handle: string; label: string; edits: ValueKey }[] = [
-  { handle: 'e', label: 'e', edits: 'e' },
-  { handle: 'dTip', label: 'd tip', edits: 'd' },
-  { handle: 'center', label: 'c', edits: 'center' },
-  { handle: 'radius', label: 'R', edits: 'radius' },
-  { handle: 'a', label: 'a', edits: 'a' },
-  { handle: 'b', label: 'b', edits: 'b' },
-  { handle: 'c', label: 'c', edits: 'c' },
+/**
+ * Keyboard handles: Tab to one, arrows nudge it (Shift for ×10), PageUp/PageDown for z.
+ * Every symbol named so it cannot be misread: the sphere's centre and the
+ * triangle's vertex c are both "c" in the textbook, told apart here by name
+ * (and by colour, src/style.css); the tip of d sits at e + d.
+ */
+const NUDGE: { handle: string; label: string; edits: ValueKey; kind: string }[] = [
+  { handle: 'e', label: 'e', edits: 'e', kind: 'ray' },
+  { handle: 'dTip', label: 'tip e + d', edits: 'd', kind: 'ray' },
+  { handle: 'center', label: 'centre c', edits: 'center', kind: 'sphere' },
+  { handle: 'radius', label: 'R', edits: 'radius', kind: 'sphere' },
+  { handle: 'a', label: 'vertex a', edits: 'a', kind: 'triangle' },
+  { handle: 'b', label: 'vertex b', edits: 'b', kind: 'triangle' },
+  { handle: 'c', label: 'vertex c', edits: 'c', kind: 'triangle' },
 ];
+/** What each value is called on its button and in the editor. */
+const VALUE_LABEL: Record<string, { label: string; kind: string }> = {
+  e: { label: 'e', kind: 'ray' },
+  d: { label: 'd', kind: 'ray' },
+  center: { label: 'centre c', kind: 'sphere' },
+  radius: { label: 'R', kind: 'sphere' },
+  a: { label: 'vertex a', kind: 'triangle' },
+  b: { label: 'vertex b', kind: 'triangle' },
+  c: { label: 'vertex c', kind: 'triangle' },
+};
 type ValueKey = 'e' | 'd' | 'center' | 'radius' | 'a' | 'b' | 'c';
 
 /** The Values list (the schema's rows with a 'value' control), its editor, and the keyboard handles. */
 export class Values implements Panel {
   readonly el: HTMLElement;
-  private readonly edits: { key: StateKey; label: string; button: HTMLButtonElement }[] = [];
+  private readonly edits: { key: StateKey; label: string; button: HTMLButtonElement; slot: NumberSlot | VectorSlot }[] =
+    [];
   private readonly editor: HTMLFormElement;
   private readonly fields: HTMLInputElement[];
   private readonly msg: HTMLElement;
@@ -172,9 +255,17 @@ export class Values implements Panel {
     for (const key of STATE_KEYS) {
       const k = keySpec(key);
       if (k.control?.kind !== 'value') continue;
-      const label = k.control.label ?? k.name;
-      const button = h('button', { type: 'button', class: 'value', 'data-edit': key, title: `Type a new ${label}` });
-      const edit = { key, label, button };
+      const named = VALUE_LABEL[key] ?? { label: k.control.label ?? k.name, kind: '' };
+      const label = named.label;
+      // Fixed-width slots, so a drag does not re-wrap the list.
+      const slot = k.kind === 'vec' ? new VectorSlot(`value.${key}`) : new NumberSlot(`value.${key}`);
+      const button = h(
+        'button',
+        { type: 'button', class: `value ${named.kind}`, 'data-edit': key, title: `Type a new ${label}` },
+        `${label} = `,
+        slot.el,
+      );
+      const edit = { key, label, button, slot };
       button.addEventListener('click', () => this.open(edit));
       this.edits.push(edit);
       list.append(button);
@@ -185,7 +276,7 @@ export class Values implements Panel {
         'button',
         {
           type: 'button',
-          class: 'handle-btn',
+          class: `handle-btn ${n.kind}`,
           'data-handle': n.handle,
           'aria-label': `Handle ${n.label}: arrow keys move it, Shift for larger steps, Page Up and Page Down for z`,
         },
@@ -215,14 +306,10 @@ export class Values implements Panel {
   update(model: Model): void {
     const s = model.state;
     const dg = s.digits;
-    for (const { key, label, button } of this.edits) {
+    for (const { key, slot } of this.edits) {
       const v = s[key];
-      setText(
-        button,
-        typeof v === 'object'
-          ? `${label} = (${formatNumber(v.x, dg)}, ${formatNumber(v.y, dg)}, ${formatNumber(v.z, dg)})`
-          : `${label} = ${formatNumber(Number(v), dg)}`,
-      );
+      if (slot instanceof VectorSlot) slot.set(v as Vec3, dg);
+      else slot.set(Number(v), dg);
     }
   }
 

@@ -25,6 +25,31 @@ const BACK_RGB = [250, 250, 250];
 
 type Choice = [value: string, label: string];
 
+const rgb = (c: number[]) => `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
+
+/** What every colour of the crack view means: each swatch carries its colour (data-rgb) for the tests. */
+function legend(): HTMLElement {
+  const swatch = (c: number[]) => h('span', { class: 'crack-swatch', 'data-rgb': c.join(','), 'aria-hidden': 'true' });
+  const paint = (el: HTMLElement, c: number[]) => {
+    el.style.background = rgb(c);
+    return el;
+  };
+  const faces = h(
+    'li',
+    {},
+    ...FACES.map((c) => paint(swatch(c), c)),
+    ' a triangle of the mesh, one colour each (orange and yellow are faces too)',
+  );
+  return h(
+    'ul',
+    { class: 'crack-legend', 'aria-label': 'Colours of the crack view' },
+    faces,
+    h('li', {}, paint(swatch(CRACK_RGB), CRACK_RGB), ' red: a crack — the method misses, exact hits a triangle'),
+    h('li', {}, paint(swatch(FALSE_RGB), FALSE_RGB), ' black: a false hit — the method hits, exact misses'),
+    h('li', {}, paint(swatch(BACK_RGB), BACK_RGB), ' pale: no triangle there (exact agrees)'),
+  );
+}
+
 function select(name: string, label: string, choices: Choice[], value: string): HTMLSelectElement {
   const s = h('select', { 'data-crack': name, 'aria-label': label });
   for (const [v, l] of choices) s.append(h('option', { value: v, selected: v === value }, l));
@@ -121,6 +146,7 @@ export class CrackPanel implements Panel {
         this.castBtn,
       ),
       this.canvas,
+      legend(),
       this.status,
     );
   }

@@ -123,13 +123,17 @@ export function valuesAsLatex(model: Model): string {
     tt = model.triangle.trace;
   const d = state.digits;
   const v = (p: { x: number; y: number; z: number }) => `(${tx(p.x, d)},\\ ${tx(p.y, d)},\\ ${tx(p.z, d)})`;
+  // The sphere's centre and the triangle's third vertex are both c in the
+  // textbook: the block names them apart.
   return [
     '\\begin{aligned}',
     `e &= ${v(state.e)}, & d &= ${v(state.d)}\\\\`,
-    `c &= ${v(state.center)}, & R &= ${tx(state.radius, d)}\\\\`,
+    `c_{\\text{centre}} &= ${v(state.center)}, & R &= ${tx(state.radius, d)}\\\\`,
     `A &= ${tx(st.A, d)}, & B &= ${tx(st.B, d)}\\\\`,
     `C &= ${tx(st.C, d)}, & B^2 - 4AC &= ${tx(st.discriminant, d)}\\\\`,
     `t_0 &= ${tx(st.t0, d)}, & t_1 &= ${tx(st.t1, d)}\\\\`,
+    `a &= ${v(state.a)}, & b &= ${v(state.b)}\\\\`,
+    `c_{\\text{vertex}} &= ${v(state.c)}\\\\`,
     `\\beta &= ${tx(tt.beta, d)}, & \\gamma &= ${tx(tt.gamma, d)}\\\\`,
     `\\alpha &= ${tx(tt.alpha, d)}, & t_{\\triangle} &= ${tx(tt.t, d)}`,
     '\\end{aligned}',

@@ -2,7 +2,7 @@
 // and the right value beside it. The numbers come from math/slips.ts.
 
 import type { Model } from '../state/model';
-import { h, setText } from './dom';
+import { h, setAttr, setText } from './dom';
 import { NumberSlot, VectorSlot } from './number';
 import type { Panel } from './panel';
 import { tex } from './tex';
@@ -12,19 +12,20 @@ export class SlipsPanel implements Panel {
   private readonly n: Record<string, NumberSlot> = {};
   private readonly v: Record<string, VectorSlot> = {};
   private readonly text: Record<string, HTMLElement> = {};
+  private mzero: HTMLElement | null = null;
 
   constructor() {
     const n = (q: string) => (this.n[q] = new NumberSlot(q)).el;
     const v = (q: string) => (this.v[q] = new VectorSlot(q)).el;
     const t = (q: string) => (this.text[q] = h('span', { class: 'verdict', 'data-quantity': q }));
-    const item = (title: string, wrong: Node, right: (Node | string)[], why: string) =>
+    const item = (title: string, wrong: Node, right: (Node | string)[], why: string, here?: HTMLElement) =>
       h(
         'li',
         { class: 'slip' },
         h('p', { class: 'slip-title' }, title),
         h('p', { class: 'slip-wrong' }, h('span', { class: 'tag bad' }, 'slip'), wrong),
         h('p', { class: 'slip-right' }, h('span', { class: 'tag good' }, 'right'), ...right),
-        h('p', { class: 'slip-why' }, why),
+        h('p', { class: 'slip-why' }, why, here ? ' ' : '', here),
       );
     this.el = h(
       'section',
@@ -58,11 +59,17 @@ export class SlipsPanel implements Panel {
             't = ',
             n('rightT'),
           ],
-          'By Cauchy–Schwarz the slipped root’s argument is never positive: the slip finds no hit.',
+          'With f = e − c. By Cauchy–Schwarz the slipped root’s argument is never positive: the slip finds no hit.',
         ),
         item(
           'Cramer’s t without its minus sign',
-          h('span', {}, tex('t = +[f(ak - jb) + \\dots]/M'), ' = ', n('slipTSign')),
+          h(
+            'span',
+            {},
+            tex('t = +[\\mathsf{f}(\\mathsf{a}\\mathsf{k} - \\mathsf{j}\\mathsf{b}) + \\dots]/M'),
+            ' = ',
+            n('slipTSign'),
+          ),
           [tex('t = -[\\dots]/M'), ' = ', n('rightTSign')],
           'The slip puts a triangle that is in front of the ray behind it, and the other way round.',
         ),
@@ -77,6 +84,7 @@ export class SlipsPanel implements Panel {
           h('span', {}, 'unguarded transcription: ', t('slipUnguarded')),
           ['guarded: ', t('rightGuarded')],
           'Dividing by M = 0 gives ±∞ or NaN; every comparison with NaN is false, so a test written as “reject if β < 0 or …” lets it through as a hit.',
+          (this.mzero = h('span', { class: 'slip-here', 'data-plane': '' })),
         ),
       ),
     );
@@ -98,5 +106,18 @@ export class SlipsPanel implements Panel {
     setText(this.text.rightInside, slips.insideRight ? 'inside' : 'outside');
     setText(this.text.slipUnguarded, slips.unguardedHit ? 'hit' : 'miss');
     setText(this.text.rightGuarded, cramer.hit ? 'hit' : 'miss');
+    if (this.mzero) {
+      setText(this.mzero, model.triangle.degenerate ? SLIP_DEGENERATE : SLIP_HERE[model.triangle.plane]);
+      setAttr(this.mzero, 'data-plane', model.triangle.plane);
+    }
   }
 }
+
+const SLIP_DEGENERATE = 'Here the triangle is degenerate: M = 0 for every ray, and every quotient is ±∞ or NaN.';
+
+/** The M = 0 slip, for the ray on the page: which way M = 0 goes wrong here (src/state/model.ts, plane). */
+const SLIP_HERE = {
+  crosses: 'Here M ≠ 0: the guard changes nothing.',
+  parallel: 'Here M = 0 with the ray beside the plane: t’s numerator is not 0, so t = ±∞ and β, γ are ±∞ or NaN.',
+  'in-plane': 'Here M = 0 with the ray in the plane: every numerator is 0 too, and 0/0 = NaN for β, γ and t.',
+} as const;

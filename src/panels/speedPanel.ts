@@ -84,8 +84,26 @@ export class SpeedPanel implements Panel {
       alt: 'Scatter plot: speed (M tests/s, log) against the rate of wrong verdicts on the hard cases (log), one point per method and precision, the Pareto front joined',
       src: 'data:image/svg+xml;charset=utf-8,' + encodeURIComponent(svg),
     });
+    // The chart's smallest text at 12 CSS px or more: the image is drawn wide enough, and scrolls sideways in the panel.
+    const { width, minFont } = svgMetrics(svg);
+    if (width > 0 && minFont > 0) img.style.width = `${Math.ceil((width * MIN_CHART_PX) / minFont)}px`;
+    const plot = h(
+      'div',
+      {
+        class: 'speed-plot-scroll',
+        role: 'region',
+        tabindex: 0,
+        'aria-label': 'Speed against error chart (scrolls sideways)',
+      },
+      img,
+    );
     const table = h('table', { class: 'speed-table' });
     table.append(
+      h(
+        'caption',
+        {},
+        'M tests/s: each kernel timed on its own, the median over the rounds. × three.js: three.js’s time over the kernel’s in that kernel’s own interleaved pair with three.js’s Ray — so two rows with equal M tests/s can show different ratios (three.js ran at its own speed in each pair; its row shows the median of its pairs). Worst β, γ error in u, the unit roundoff of the row’s precision: u = 2⁻⁵³ for float64, 2⁻²⁴ for float32.',
+      ),
       h(
         'thead',
         {},
@@ -94,10 +112,10 @@ export class SpeedPanel implements Panel {
           {},
           h('th', {}, 'method'),
           h('th', {}, 'M tests/s'),
-          h('th', {}, '× three.js'),
+          h('th', { title: 'From this kernel’s own interleaved pair with three.js’s Ray' }, '× three.js (paired)'),
           h('th', {}, 'wrong / cases'),
           h('th', {}, 'worst t ulps'),
-          h('th', {}, 'worst β, γ (u)'),
+          h('th', { title: 'u: the unit roundoff, 2⁻⁵³ (float64) or 2⁻²⁴ (float32)' }, 'worst β, γ (in u)'),
         ),
       ),
     );
@@ -118,6 +136,17 @@ export class SpeedPanel implements Panel {
       );
     }
     table.append(body);
-    this.result.replaceChildren(img, table);
+    this.result.replaceChildren(plot, table);
   }
+}
+
+/** The smallest chart text, in CSS px (issue 10: the chart's labels were under 12 px in the side column). */
+const MIN_CHART_PX = 12;
+
+/** The SVG's viewBox width and its smallest font-size (user units), read from the report's markup. */
+export function svgMetrics(svg: string): { width: number; minFont: number } {
+  const box = /viewBox="\s*[-\d.]+\s+[-\d.]+\s+([\d.]+)\s+[\d.]+\s*"/.exec(svg);
+  let minFont = Infinity;
+  for (const m of svg.matchAll(/font-size="([\d.]+)"/g)) minFont = Math.min(minFont, Number(m[1]));
+  return { width: box ? Number(box[1]) : 0, minFont: Number.isFinite(minFont) ? minFont : 0 };
 }

@@ -1,12 +1,13 @@
 // The ray–triangle derivation: the barycentric form, the 3×3 system with
-// Shirley's entries a..l as a live matrix, Cramer's rule, and the inside test
-// with each condition marked passed or failed (the model evaluates them). The
-// matrix shows the cramer trace (Shirley's entries); β, γ, α, t come from the
-// chosen method.
+// Shirley's entries as a live matrix (in brackets), Cramer's rule with
+// Cramer's own numbers, and then — apart, labelled — the chosen method's β,
+// γ, t with the inside test it decides by (the model evaluates each
+// condition). Shirley's entries are set in sans-serif (𝖺 … 𝗅) with a legend,
+// so they cannot be read as the points a, b, c or the eye e.
 
 import type { Check, Model } from '../state/model';
 import { h, setAttr, setText, toggleClass } from './dom';
-import { triangleMethodNote, verdictNote } from './format';
+import { M_ZERO_NOTE, precisionNote, triangleMethodNote, verdictNote } from './format';
 import { NumberSlot } from './number';
 import { StepRows, type Panel } from './panel';
 import { tex } from './tex';
@@ -32,15 +33,25 @@ export class TrianglePanel implements Panel {
   readonly el: HTMLElement;
   private readonly steps: StepRows;
   private readonly caseEl: HTMLElement;
+  private readonly precisionEl: HTMLElement;
   private readonly s: Record<string, NumberSlot> = {};
   private readonly checks: Record<CheckKey, CheckRow> = {} as Record<CheckKey, CheckRow>;
   private readonly errNote: HTMLElement;
   private readonly methodNote: HTMLElement;
+  private readonly methodName: HTMLElement;
+  private readonly planeNote: HTMLElement;
+  private readonly bound: HTMLElement;
 
   constructor() {
     const n = (q: string) => (this.s[q] = new NumberSlot(q)).el;
+    // A number in running text: no fixed-width slot.
+    const free = (q: string) => (this.s[q] = new NumberSlot(q, 'free')).el;
     const eq = () => h('span', { class: 'eq' }, '=');
-    const cell = (letter: string) => h('span', { class: 'cell' }, h('span', { class: 'letter' }, letter), n(letter));
+    // "= number" as one unit: a narrow column wraps before the "=", never between it and its number.
+    const val = (q: string) => h('span', { class: 'val' }, eq(), n(q));
+    // A matrix entry: its sans-serif letter (aria-hidden: the slot's data-quantity names it) and its number.
+    const cell = (letter: string) =>
+      h('span', { class: 'cell' }, h('span', { class: 'entry', 'aria-hidden': 'true' }, letter), n(letter));
     const check = (key: CheckKey, formula: HTMLElement) => {
       const mark = h('span', { class: 'mark', 'aria-hidden': 'true' }, '');
       const status = h('span', { class: 'sr-only' });
@@ -49,19 +60,23 @@ export class TrianglePanel implements Panel {
       return el;
     };
     this.caseEl = h('p', { class: 'case', 'data-case': '', 'data-step': 'checks' });
+    this.precisionEl = h('p', { class: 'precision-note hidden', role: 'note' });
     this.errNote = h('span', { class: 'err-note' });
-    this.methodNote = h('span', { class: 'method-note' });
+    this.methodNote = h('p', { class: 'method-line method-note' });
+    this.methodName = h('span', { class: 'method-name' });
+    this.planeNote = h('p', { class: 'plane-note hidden', 'data-plane': '' });
+    this.bound = h('span', { class: 'bound hidden' }, ' ± ', free('tBoundUlps'), ' ulps, certified');
     const matrix = h(
       'div',
       {
         class: 'matrix',
         'data-step': 'matrix',
         role: 'group',
-        'aria-label': "The linear system with Shirley's entries",
+        'aria-label': "The linear system in β, γ, t with Shirley's entries",
       },
       h(
         'div',
-        { class: 'm3' },
+        { class: 'm3 bmat' },
         cell('a'),
         cell('d'),
         cell('g'),
@@ -72,63 +87,107 @@ export class TrianglePanel implements Panel {
         cell('f'),
         cell('i'),
       ),
-      h('div', { class: 'mvec' }, tex('\\beta'), tex('\\gamma'), tex('t')),
+      h('div', { class: 'mvec bmat' }, tex('\\beta'), tex('\\gamma'), tex('t')),
       h('span', { class: 'eq big' }, '='),
-      h('div', { class: 'mvec' }, cell('j'), cell('k'), cell('l')),
+      h('div', { class: 'mvec bmat' }, cell('j'), cell('k'), cell('l')),
     );
-    this.el = h(
-      'section',
-      { class: 'panel', 'data-panel': 'triangle', 'aria-labelledby': 'triangle-title' },
-      h('h2', { id: 'triangle-title' }, 'Ray meets triangle'),
-      this.caseEl,
-      h('div', { class: 'row', 'data-step': 'bary' }, tex('e + t\\,d = a + \\beta\\,(b - a) + \\gamma\\,(c - a)')),
+    const methodBox = h(
+      'div',
+      { class: 'method-box', 'data-step': 'checks', role: 'group', 'aria-label': 'The chosen method’s verdict' },
+      h('p', { class: 'method-title' }, 'The verdict: ', this.methodName),
       h(
         'div',
-        { class: 'row', 'data-step': 'system' },
-        tex('a = x_a - x_b,\\ \\dots,\\ g, h, i = d,\\ j, k, l = a - e'),
+        { class: 'row' },
+        tex('\\beta'),
+        val('beta'),
+        tex('\\gamma'),
+        val('gamma'),
+        tex('\\alpha'),
+        val('alpha'),
+        tex('t_{\\text{plane}}'),
+        val('tPlane'),
       ),
-      matrix,
-      h('div', { class: 'row', 'data-step': 'M' }, tex('M = a(ei - hf) + b(gf - di) + c(dh - eg)'), eq(), n('M')),
-      h(
-        'div',
-        { class: 'row', 'data-step': 'beta' },
-        tex('\\beta = \\tfrac{j(ei - hf) + k(gf - di) + l(dh - eg)}{M}'),
-        eq(),
-        n('beta'),
-      ),
-      h(
-        'div',
-        { class: 'row', 'data-step': 'gamma' },
-        tex('\\gamma = \\tfrac{i(ak - jb) + h(jc - al) + g(bl - kc)}{M}'),
-        eq(),
-        n('gamma'),
-      ),
-      h(
-        'div',
-        { class: 'row', 'data-step': 'tplane' },
-        tex('t = -\\tfrac{f(ak - jb) + e(jc - al) + d(bl - kc)}{M}'),
-        eq(),
-        n('tPlane'),
-      ),
-      h('div', { class: 'row', 'data-step': 'alpha' }, tex('\\alpha = 1 - \\beta - \\gamma'), eq(), n('alpha')),
-      h('p', { class: 'method-line', 'data-step': 'alpha' }, this.methodNote),
       h(
         'ul',
-        { class: 'checks', 'data-step': 'checks', 'aria-label': 'Inside test' },
+        { class: 'checks', 'aria-label': 'Inside test' },
         check('beta', tex('\\beta \\ge 0')),
         check('gamma', tex('\\gamma \\ge 0')),
         check('sum', tex('\\beta + \\gamma \\le 1')),
         check('range', tex('t \\in [t_{\\min}, t_{\\max}]')),
         check('face', tex('\\text{face kept (culling)}')),
       ),
+      this.planeNote,
       h(
         'div',
         { class: 'row', 'data-step': 't' },
         tex('t_{\\text{hit}}'),
-        eq(),
-        n('t'),
-        h('span', { class: 'err' }, ' error vs exact: ', n('tErrorUlps'), ' ulp', this.errNote),
+        val('t'),
+        this.bound,
+        h('span', { class: 'err' }, ' error vs exact: ', free('tErrorUlps'), ' ulp', this.errNote),
       ),
+      this.methodNote,
+    );
+    this.el = h(
+      'section',
+      { class: 'panel', 'data-panel': 'triangle', 'aria-labelledby': 'triangle-title' },
+      h('h2', { id: 'triangle-title' }, 'Ray meets triangle'),
+      this.caseEl,
+      this.precisionEl,
+      h('div', { class: 'row', 'data-step': 'bary' }, tex('e + t\\,d = {a + \\beta\\,(b - a)} + {\\gamma\\,(c - a)}')),
+      h(
+        'div',
+        { class: 'row', 'data-step': 'system' },
+        tex('{\\beta\\,(a - b)} + {\\gamma\\,(a - c)} + {t\\,d} = a - e'),
+        h(
+          'p',
+          { class: 'legend-entries' },
+          'Shirley’s entries, set in sans-serif — numbers, not the points a, b, c or the eye e: ',
+          tex('\\mathsf{a}, \\mathsf{b}, \\mathsf{c} = a - b;'),
+          ' ',
+          tex('\\mathsf{d}, \\mathsf{e}, \\mathsf{f} = a - c;'),
+          ' ',
+          tex('\\mathsf{g}, \\mathsf{h}, \\mathsf{i} = d;'),
+          ' ',
+          tex('\\mathsf{j}, \\mathsf{k}, \\mathsf{l} = a - e'),
+          ' (x, y, z of each).',
+        ),
+      ),
+      matrix,
+      h(
+        'div',
+        { class: 'row', 'data-step': 'M' },
+        tex(
+          'M = {\\mathsf{a}(\\mathsf{e}\\mathsf{i} - \\mathsf{h}\\mathsf{f})} + {\\mathsf{b}(\\mathsf{g}\\mathsf{f} - \\mathsf{d}\\mathsf{i})} + {\\mathsf{c}(\\mathsf{d}\\mathsf{h} - \\mathsf{e}\\mathsf{g})}',
+        ),
+        val('M'),
+      ),
+      h('p', { class: 'cramer-title', 'data-step': 'beta' }, 'Cramer’s rule, with its own numbers:'),
+      h(
+        'div',
+        { class: 'row', 'data-step': 'beta' },
+        tex(
+          '\\beta = [{\\mathsf{j}(\\mathsf{e}\\mathsf{i} - \\mathsf{h}\\mathsf{f})} + {\\mathsf{k}(\\mathsf{g}\\mathsf{f} - \\mathsf{d}\\mathsf{i})} + {\\mathsf{l}(\\mathsf{d}\\mathsf{h} - \\mathsf{e}\\mathsf{g})}]/M',
+        ),
+        val('cramer.beta'),
+      ),
+      h(
+        'div',
+        { class: 'row', 'data-step': 'gamma' },
+        tex(
+          '\\gamma = [{\\mathsf{i}(\\mathsf{a}\\mathsf{k} - \\mathsf{j}\\mathsf{b})} + {\\mathsf{h}(\\mathsf{j}\\mathsf{c} - \\mathsf{a}\\mathsf{l})} + {\\mathsf{g}(\\mathsf{b}\\mathsf{l} - \\mathsf{k}\\mathsf{c})}]/M',
+        ),
+        val('cramer.gamma'),
+      ),
+      h(
+        'div',
+        { class: 'row', 'data-step': 'tplane' },
+        tex(
+          't = -[{\\mathsf{f}(\\mathsf{a}\\mathsf{k} - \\mathsf{j}\\mathsf{b})} + {\\mathsf{e}(\\mathsf{j}\\mathsf{c} - \\mathsf{a}\\mathsf{l})} + {\\mathsf{d}(\\mathsf{b}\\mathsf{l} - \\mathsf{k}\\mathsf{c})}]/M',
+        ),
+        val('cramer.tPlane'),
+      ),
+      h('div', { class: 'row', 'data-step': 'alpha' }, tex('\\alpha = 1 - \\beta - \\gamma'), val('cramer.alpha')),
+      methodBox,
     );
     this.steps = new StepRows(this.el, 'triangle');
   }
@@ -139,20 +198,33 @@ export class TrianglePanel implements Panel {
   }
 
   update(model: Model): void {
-    const { trace: t, cramer, exact, checks } = model.triangle;
+    const tm = model.triangle;
+    const { trace: t, cramer, exact, checks } = tm;
     const dg = model.state.digits;
     const s = this.s;
     for (const k of ENTRIES) s[k].set(cramer[k], dg);
+    s['cramer.beta'].set(cramer.beta, dg);
+    s['cramer.gamma'].set(cramer.gamma, dg);
+    s['cramer.alpha'].set(cramer.alpha, dg);
+    s['cramer.tPlane'].set(cramer.tPlane, dg);
     s.beta.set(t.beta, dg);
     s.gamma.set(t.gamma, dg);
     s.alpha.set(t.alpha, dg);
     s.tPlane.set(t.tPlane, dg);
     s.t.set(t.t, dg);
-    s.tErrorUlps.set(model.triangle.errorUlps, 3);
+    s.tErrorUlps.set(tm.errorUlps, 3);
+    s.tBoundUlps.set(t.tBoundUlps, 2);
+    toggleClass(this.bound, 'hidden', !Number.isFinite(t.tBoundUlps));
     setText(this.errNote, verdictNote(t.hit, exact.hit));
+    setText(this.methodName, triangleMethodName(t.method, t.precision));
     setText(this.methodNote, triangleMethodNote(t.method, t.decidedBy));
     setAttr(this.methodNote, 'data-decided-by', t.decidedBy ?? '');
-    const c = model.triangle.case;
+    setText(this.precisionEl, tm.precisionFallback ? precisionNote(t.method, t.precision, model.state.precision) : '');
+    toggleClass(this.precisionEl, 'hidden', !tm.precisionFallback);
+    setText(this.planeNote, tm.plane === 'crosses' ? '' : M_ZERO_NOTE[tm.plane]);
+    setAttr(this.planeNote, 'data-plane', tm.plane);
+    toggleClass(this.planeNote, 'hidden', tm.plane === 'crosses');
+    const c = tm.case;
     setText(this.caseEl, c.text);
     setAttr(this.caseEl, 'data-case', c.id);
     for (const k of CHECKS) this.setCheck(k, checks[k]);
@@ -165,4 +237,17 @@ export class TrianglePanel implements Panel {
     toggleClass(c.el, 'fail', pass === false);
     setText(c.status, pass === null ? ' (not evaluated)' : pass ? ' (passed)' : ' (failed)');
   }
+}
+
+const METHOD_NAMES = new Map<string, Map<string, string>>();
+/** "watertight, float64 — the method chosen in the settings" (made once per method and precision). */
+function triangleMethodName(method: string, precision: string): string {
+  let byPrecision = METHOD_NAMES.get(method);
+  if (byPrecision === undefined) METHOD_NAMES.set(method, (byPrecision = new Map()));
+  let name = byPrecision.get(precision);
+  if (name === undefined) {
+    name = `${method}, ${precision} — the method chosen in the settings`;
+    byPrecision.set(precision, name);
+  }
+  return name;
 }

@@ -299,14 +299,14 @@ export class SceneView {
       sw('beta'),
       'β ',
       sw('gamma'),
-      'γ: each tint is the sub-triangle opposite a, b, c; its share of the area is that weight (outside, one is negative)',
+      'γ: the sub-triangles opposite a, b, c; each one’s share of the area is its weight (negative outside)',
     );
     const normal = el('p', 'legend-line');
     normal.append(
       sw('normal'),
-      'unit normal n   ',
+      'unit normal n ',
       sw('ray-back'),
-      'the ray behind e (t < 0)   axes ',
+      'ray behind e (t < 0) · axes ',
       el('span', 'axis-x', 'x'),
       ' ',
       el('span', 'axis-y', 'y'),
@@ -533,6 +533,9 @@ export class SceneView {
     const hfov = 2 * Math.atan(Math.tan(vfov / 2) * cam.aspect);
     let dist = (0.5 * f.mainSize) / Math.tan(Math.min(vfov, hfov) / 2);
     const fill = f.regime === 'one' ? FILL : 0.62;
+    // The legend's share of the canvas's height, in NDC's half-height units: the fit stays above it.
+    if (this.legendStale) this.measureOverlays();
+    const free = this.height > 0 ? Math.min(0.4, this.legendBox.h / this.height) : 0;
     // Three rounds of "centre it, then scale it": the perspective makes one round approximate.
     for (let round = 0; round < 3; round++) {
       cam.position.copy(target).addScaledVector(dir, dist);
@@ -551,16 +554,17 @@ export class SceneView {
         ny1 = Math.max(ny1, tmpB.y);
       }
       if (nx0 === Infinity) break;
-      // Shift the target by the box's centre (in the plane through the target), then scale the distance.
+      // Shift the target by the box's centre (in the plane through the target), then scale the
+      // distance; the box is centred in the canvas above the legend, which keeps the bottom strip.
       const cx = (nx0 + nx1) / 2,
-        cy = (ny0 + ny1) / 2;
+        cy = (ny0 + ny1) / 2 - free;
       const halfH = dist * Math.tan(vfov / 2),
         halfW = halfH * cam.aspect;
       tmpC.setFromMatrixColumn(cam.matrixWorld, 0).multiplyScalar(cx * halfW);
       target.add(tmpC);
       tmpC.setFromMatrixColumn(cam.matrixWorld, 1).multiplyScalar(cy * halfH);
       target.add(tmpC);
-      const extent = Math.max((nx1 - nx0) / 2, (ny1 - ny0) / 2);
+      const extent = Math.max((nx1 - nx0) / 2, (ny1 - ny0) / 2 / (1 - free));
       if (extent > 0 && Number.isFinite(extent)) dist *= extent / fill;
     }
     // Never nearer than a third of the distance that shows the framing's whole size.

@@ -93,7 +93,7 @@ export const PRESETS: Preset[] = [
   {
     id: 'tri-inside',
     label: 'Triangle interior',
-    note: 'β, γ > 0 and β + γ < 1: inside.',
+    note: 'β = γ = 1/3: the inside test β ≥ 0, γ ≥ 0, β + γ ≤ 1 holds with room to spare.',
     e: [0, 0, 1],
     d: [0, 0, -1],
     center: SPHERE_ASIDE,
@@ -105,7 +105,7 @@ export const PRESETS: Preset[] = [
   {
     id: 'edge',
     label: 'Edge hit',
-    note: 'β + γ = 1 exactly: on the edge b–c, a hit (closed triangle).',
+    note: 'β + γ = 1 exactly: on the edge b–c, a hit (the triangle is closed: β ≥ 0, γ ≥ 0, β + γ ≤ 1).',
     e: [0.5, 0.5, 1],
     d: [0, 0, -1],
     center: SPHERE_ASIDE,

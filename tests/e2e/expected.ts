@@ -10,7 +10,18 @@ import {
   type SphereMethod,
   type TriangleMethod,
 } from '../../src/math';
+import { DEGENERATE } from '../../src/math/validate';
+import { REASONS, TRIANGLE_REGISTRY, createTriangleTrace, type TriangleTrace } from '../../src/math';
 import type { StateJSON } from './browser';
+
+/** Shirley's a..l and M as the cramer kernel writes them (it writes them before deciding, degenerate or not). */
+function cramerEntries(s: StateJSON): TriangleTrace {
+  const steps = createTriangleTrace();
+  const rays = new Float64Array([s.e.x, s.e.y, s.e.z, s.d.x, s.d.y, s.d.z]);
+  const tris = new Float64Array([s.a.x, s.a.y, s.a.z, s.b.x, s.b.y, s.b.z, s.c.x, s.c.y, s.c.z]);
+  TRIANGLE_REGISTRY.cramer.kernels.float64!(rays, tris, new Float64Array(1), 1, 0, Infinity, false, steps);
+  return steps;
+}
 
 export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>; triangle: Map<string, number> } {
   const ray = { origin: s.e, direction: s.d };
@@ -45,13 +56,20 @@ export function expectedQuantities(s: StateJSON): { sphere: Map<string, number>;
   vec(sphere, 'd', s.d);
   vec(sphere, 'center', s.center);
   sphere.set('R', s.radius);
-  for (const k of ['A', 'B', 'C', 'discriminant', 'perpDistance', 't0', 't1', 't'] as const) sphere.set(k, st[k]);
+  for (const k of ['A', 'B', 'C', 'discriminant', 'perpDistance', 't0', 't1', 't', 'tBoundUlps'] as const)
+    sphere.set(k, st[k]);
+  vec(sphere, 'f', { x: s.e.x - s.center.x, y: s.e.y - s.center.y, z: s.e.z - s.center.z });
   sphere.set('tErrorUlps', st.hit && sx.hit ? ulp(sp)(st.t, sx.t) : NaN);
   vec(sphere, 'point', st.point);
   vec(sphere, 'normal', st.normal);
   const triangle = new Map<string, number>();
-  for (const k of ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const) triangle.set(k, tc[k]);
-  for (const k of ['beta', 'gamma', 'alpha', 'tPlane', 't'] as const) triangle.set(k, tt[k]);
+  // Shirley's entries from the cramer kernel itself: a degenerate triangle's trace keeps none, the page shows them.
+  const entries = tc.invalid === REASONS[DEGENERATE] ? cramerEntries(s) : tc;
+  for (const k of ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'M'] as const)
+    triangle.set(k, entries[k]);
+  // Cramer's rule with Cramer's own numbers; the chosen method's verdict apart.
+  for (const k of ['beta', 'gamma', 'alpha', 'tPlane'] as const) triangle.set(`cramer.${k}`, tc[k]);
+  for (const k of ['beta', 'gamma', 'alpha', 'tPlane', 't', 'tBoundUlps'] as const) triangle.set(k, tt[k]);
   triangle.set('tErrorUlps', tt.hit && tx.hit ? ulp(tp)(tt.t, tx.t) : NaN);
   return { sphere, triangle };
 }
