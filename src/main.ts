@@ -53,16 +53,18 @@ const theme = new ThemeButton((dark) => {
 const header = new Header(page, { link: writeHash, snapshot: () => stage?.snapshot() ?? null }, theme.el);
 const announcer = new Announcer();
 const stagePanels: Panel[] = [new StepBar(page), new Presets(page, reframe)];
+// The live math first, then what edits it (issue 10: at 1280×720 the
+// settings used to fill the first screen).
 const sidePanels: Panel[] = [
   new KeyStrip(),
-  new Settings(page),
+  new SpherePanel(),
+  new TrianglePanel(),
   new Values(page, (key) => {
     focusedHandle = key;
     stage?.highlight(key);
     schedule(false);
   }),
-  new SpherePanel(),
-  new TrianglePanel(),
+  new Settings(page),
   new EyePanel(page),
   new HardCases(page, reframe),
   new SlipsPanel(),
@@ -118,9 +120,15 @@ function schedule(stateChanged: boolean): void {
   if (frame === 0) frame = requestAnimationFrame(tick);
 }
 
-/** Embed, lecture and step mode, and which primitives are shown, as classes the CSS reads. */
+let slotDigits = -1;
+/** Embed, lecture and step mode, which primitives are shown, and the number slots' width, for the CSS. */
 function applyModes(): void {
   const root = document.documentElement;
+  if (state.digits !== slotDigits) {
+    // A number's slot: its digits, a sign and a point (src/style.css, .num).
+    slotDigits = state.digits;
+    root.style.setProperty('--num-ch', String(slotDigits + 3));
+  }
   document.body.dataset.view = state.view;
   root.dataset.stepPanel = state.step > 0 ? STEPS[state.step - 1].panel : '';
   root.classList.toggle('embed', state.embed);
@@ -135,12 +143,13 @@ function tick(): void {
   if (stateDirty) {
     stateDirty = false;
     computeModel(state, model);
+    // The modes first: step mode's scrolling (StepRows) measures the rows as the modes lay them out.
+    applyModes();
     stage?.update(model);
     for (const p of panels) {
       p.update(model);
       p.applyStep?.(state.step);
     }
-    applyModes();
   }
   stage?.render();
   if (retraced) frameMs[frameCount++ % frameMs.length] = performance.now() - t0;
@@ -175,6 +184,8 @@ window.raylab = {
   /** A handle's position in client (page) pixels, or null before the 3D view is up. */
   handleScreen: (key: HandleKey) => stage?.handleScreen(key) ?? null,
   camera: () => stage?.view.camera.position.toArray() ?? null,
+  /** How the 3D view frames the scene: 'one' view, 'far' (an inset around e) or 'huge' (a tangent plane). */
+  regime: () => stage?.view.regime ?? null,
   /** three.js's resource counts (constant over a session: objects are created once). */
   renderInfo: () => stage?.renderInfo() ?? null,
   frameTimes: () => Array.from(frameMs.subarray(0, Math.min(frameCount, frameMs.length))),
@@ -194,5 +205,16 @@ startScene().then(() => {
     const api = window.raylab as { ready: boolean; readyAt: number };
     api.readyAt = performance.now();
     api.ready = true;
+    // A deck loads its figures one after another: this one is done (src/deck/deck.ts).
+    if (window.parent !== window) window.parent.postMessage({ raylab: 'ready' }, '*');
   });
+});
+
+// In a slide deck, Esc hands the keyboard back to the deck (its slide 1 says so).
+window.addEventListener('keydown', (ev) => {
+  if (ev.key !== 'Escape' || window.parent === window || ev.defaultPrevented) return;
+  const t = ev.target as HTMLElement | null;
+  if (t?.closest?.('input, select, textarea, form')) return; // Esc closes the value editor first
+  (document.activeElement as HTMLElement | null)?.blur?.();
+  window.parent.postMessage({ raylab: 'escape' }, '*');
 });

@@ -7,7 +7,7 @@
 import type { Model } from '../state/model';
 import { STEPS } from '../state/steps';
 import { h, setAttr, setText, toggleClass } from './dom';
-import { formatNumber } from './format';
+import { formatTex } from './format';
 import { NumberSlot } from './number';
 import type { PageContext, Panel } from './panel';
 
@@ -114,11 +114,7 @@ export class KeyStrip implements Panel {
   }
 }
 
-const tx = (x: number, digits: number) =>
-  formatNumber(x, digits)
-    .replace('−', '-')
-    .replace(/×10\^(-?\d+)/, '\\times 10^{$1}')
-    .replace('—', '\\text{---}');
+const tx = formatTex;
 
 /** The current values as a LaTeX aligned block, ready to paste into a slide. */
 export function valuesAsLatex(model: Model): string {
@@ -127,13 +123,17 @@ export function valuesAsLatex(model: Model): string {
     tt = model.triangle.trace;
   const d = state.digits;
   const v = (p: { x: number; y: number; z: number }) => `(${tx(p.x, d)},\\ ${tx(p.y, d)},\\ ${tx(p.z, d)})`;
+  // The sphere's centre and the triangle's third vertex are both c in the
+  // textbook: the block names them apart.
   return [
     '\\begin{aligned}',
     `e &= ${v(state.e)}, & d &= ${v(state.d)}\\\\`,
-    `c &= ${v(state.center)}, & R &= ${tx(state.radius, d)}\\\\`,
+    `c_{\\text{centre}} &= ${v(state.center)}, & R &= ${tx(state.radius, d)}\\\\`,
     `A &= ${tx(st.A, d)}, & B &= ${tx(st.B, d)}\\\\`,
     `C &= ${tx(st.C, d)}, & B^2 - 4AC &= ${tx(st.discriminant, d)}\\\\`,
     `t_0 &= ${tx(st.t0, d)}, & t_1 &= ${tx(st.t1, d)}\\\\`,
+    `a &= ${v(state.a)}, & b &= ${v(state.b)}\\\\`,
+    `c_{\\text{vertex}} &= ${v(state.c)}\\\\`,
     `\\beta &= ${tx(tt.beta, d)}, & \\gamma &= ${tx(tt.gamma, d)}\\\\`,
     `\\alpha &= ${tx(tt.alpha, d)}, & t_{\\triangle} &= ${tx(tt.t, d)}`,
     '\\end{aligned}',
@@ -180,10 +180,14 @@ export class Header implements Panel {
       b.addEventListener('click', onClick);
       return b;
     };
-    this.lectureBtn = button('Lecture type', 'Large type and high contrast for a projector', () => {
-      page.state.lecture = !page.state.lecture;
-      page.changed(true);
-    });
+    this.lectureBtn = button(
+      'Projector mode',
+      'Large type and high contrast, for a projector in a lecture hall',
+      () => {
+        page.state.lecture = !page.state.lecture;
+        page.changed(true);
+      },
+    );
     const bar = h(
       'div',
       { class: 'share', role: 'group', 'aria-label': 'Share and export' },
