@@ -103,10 +103,13 @@ export function fillSphere(
  * (u = 2⁻⁵³: about 3 roundings in e − c, 3 in each dot product, 1 each in B²,
  * 4AC and the difference, with slack), so the verdict is right whenever
  * |discriminant| exceeds that; tests/math/properties.test.ts holds it to that.
- * On the ordinary scene (see sphereStable) t is within 4096 ulps of the
- * correctly rounded root (265 measured over 20,000 cases): the near root's
- * −B + √disc cancels. On tiny far spheres and grazing rays it misclassifies,
- * and tests/stability asserts that it still does: that is the lesson.
+ * On well-conditioned cases (see sphereStable) t is within 1024 ulps of the
+ * correctly rounded root (435 measured over 20,000 cases); on the benchmark's
+ * scene, whose rays include near-grazing ones, within 2^16 ulps (24,562
+ * measured over 65,536): the near root's −B + √disc cancels. On tiny far
+ * spheres and grazing rays it misclassifies, and tests/stability asserts that
+ * it still does: that is the lesson. Every figure, per family and precision,
+ * is stated once in src/math/bounds.ts and held there by tests/stability.
  */
 export const sphereTextbook: SphereKernel = function (rays, spheres, out, n, tMin, tMax, s) {
   const lo = tMin,
@@ -160,18 +163,20 @@ export const sphereTextbook: SphereKernel = function (rays, spheres, out, n, tMi
  * instead of R² − |l|² because the factored form keeps the relative error at a
  * few u even when |l| ≈ R (a grazing ray).
  *
- * Bound (tests/math/properties.test.ts, the "ordinary scene": coordinates
+ * Bound on well-conditioned cases (tests/math/properties.test.ts: coordinates
  * within ±20, R in [0.5, 5], |l| and |e − c| at least 1% away from R): the
- * verdict matches `exact` and t is within 16 ulps of the correctly rounded
- * root (4 measured over 20,000 cases). Near grazing t's condition number grows
- * like 1/√(R − |l|), and far from the sphere C = |f|² − R² still cancels: the
- * precision issue's `robust` method certifies those.
+ * verdict matches `exact` and t is within 32 ulps of the correctly rounded
+ * root (14 measured over 20,000 cases). On the benchmark's scene: exact
+ * verdicts, t within 256 ulps (92 measured over 65,536; its near-grazing rays).
+ * Near grazing t's condition number grows like 1/√(R − |l|), and far from the
+ * sphere C = |f|² − R² still cancels: `robust` certifies those.
  *
- * Hard cases (tests/stability): exact verdicts and t within 8 ulps on tiny far
- * spheres (distance/R to 1e12), offsets to 1e12 and |d| from 1e-150 to 1e150;
- * within 128 ulps with the origin inside; exact verdicts but up to 2048 ulps
- * with the origin just outside a huge sphere (C cancels), and on grazing rays
- * (t's conditioning).
+ * Hard cases (tests/stability), exact verdicts on every family; t within 8
+ * ulps on tiny far spheres (distance/R to 1e12), 4 on offsets to 1e12 and |d|
+ * from 1e-150 to 1e150, 64 with the origin inside, 1024 with the origin just
+ * outside a huge sphere (C cancels), 2^15 for rays spawned on the surface, and
+ * 2^24 on grazing rays (t's conditioning). The figures per family and
+ * precision are stated once, in src/math/bounds.ts.
  *
  * Speed: two passes over blocks of BLOCK rays. Pass 1, without a branch or a
  * division, rules out the rays whose line clearly passes outside; pass 2 runs

@@ -106,12 +106,14 @@ export function fillCramer(
  * literal transcription divides by zero and, since every comparison with NaN
  * is false, would report a hit.
  *
- * Bound (tests/math/properties.test.ts, the "ordinary scene": coordinates
+ * Bound on well-conditioned cases (tests/math/properties.test.ts: coordinates
  * within ±20, rays meeting the plane at 10° or more, no triangle angle under
- * 10°): β and γ within 256·2⁻⁵³ absolute of exact (48 measured over 20,000
- * cases), tPlane within 64 ulps (11 measured), and so the verdict matches
- * exact whenever min(α, β, γ) is further than 256·2⁻⁵³ from 0. Near-parallel
- * rays and slivers are the precision issue's hard cases.
+ * 10°): β and γ within 256·2⁻⁵³ absolute of exact (125 measured over 20,000
+ * cases), tPlane within 64 ulps (19 measured), and so the verdict matches
+ * exact whenever min(α, β, γ) is further than 256·2⁻⁵³ from 0. On the
+ * benchmark's scene (no angle limits): β, γ within 2^19·2⁻⁵³, t within 2^16
+ * ulps. Near-parallel rays and slivers are the hard cases; every figure per
+ * family and precision is stated once, in src/math/bounds.ts.
  */
 export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
   const lo = tMin,
@@ -175,7 +177,9 @@ export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin
  * det = e1·(d × e2) = −d·n, without the paper's epsilon (det = 0 exactly is the
  * miss). Returns t inside [tMin, tMax] or +Infinity.
  *
- * Bound: as for cramer (β, γ 48.5·2⁻⁵³ and tPlane 10 ulps measured).
+ * Bound: as for cramer, on well-conditioned cases β, γ within 256·2⁻⁵³ (97
+ * measured) and tPlane within 64 ulps (18); on the benchmark's scene β, γ
+ * within 2^19·2⁻⁵³ and t within 2^15 ulps (src/math/bounds.ts).
  */
 export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
   const lo = tMin,
@@ -242,11 +246,13 @@ export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out,
  * triangle). The kx/ky swap when d_kz < 0 keeps the winding, so det = U + V + W
  * > 0 is a front face in every octant. α = U/det, β = V/det, γ = W/det.
  *
- * Bound: as for cramer (β, γ 24·2⁻⁵³ and tPlane 5 ulps measured); and the
- * verdict is consistent across shared edges in any case: no cracks in closed
- * meshes at shared edges and vertices (tests/stability), where cramer and
- * Möller–Trumbore do crack. Rays nearly parallel to the plane (1e-9 rad):
- * exact verdicts, t within 8 ulps. Slivers: measured, not bounded.
+ * Bound: on well-conditioned cases β, γ within 128·2⁻⁵³ (58 measured) and
+ * tPlane within 32 ulps (12); on the benchmark's scene β, γ within 2^17·2⁻⁵³
+ * and t within 2^14 ulps; and the verdict is consistent across shared edges in
+ * any case: no cracks in closed meshes at shared edges and vertices
+ * (tests/stability), where cramer and Möller–Trumbore do crack. Rays nearly
+ * parallel to the plane (1e-9 rad): exact verdicts, t within 8 ulps. Slivers
+ * and near-edge rays: verdicts not bounded (src/math/bounds.ts has the figures).
  */
 export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, tMin, tMax, cull, s) {
   const lo = tMin,

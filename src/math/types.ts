@@ -1,4 +1,4 @@
-// The shapes of the math API's contract (../shared/DESIGN.md). Tests, the
+// The shapes of the math API's contract (docs/architecture.md). Tests, the
 // benchmark and the page depend on these names; add fields, never rename.
 
 import type { Vec3 } from './vec3';
