@@ -43,3 +43,49 @@ describe.each(methods)('sphere, hand-worked, method %s, %s', (method, precision)
     }
   });
 });
+
+// Edge cases of the root choice, worked by hand (each guards a line of the
+// kernels that a mutant changed unseen: docs/mutation.md, sphere.ts).
+describe('sphere, hand-worked edges of the root choice', () => {
+  const unit = sphere(v(0, 0, 0), 1);
+
+  // Origin at the centre, d = (1, 1, 1): f = 0, so h = d·f = 0 exactly, A = 3,
+  // C = −1. stable takes q = −(h + √(h² − AC)) = −fl(√3) for h ≥ 0, so
+  // t0 = q/A = −fl(√3)/3 and t1 = C/q = 1/fl(√3): one ulp above exact's √3/3
+  // (0.5773502691896257), within stable's 32 ulps. A mutant that sends h = 0
+  // down the other sign's branch returns fl(√3)/3 for t.
+  test('h = 0 exactly: stable float64 gives t = C/q = 1/fl(√3), robust and exact the correctly rounded √3/3', () => {
+    const r = ray(v(0, 0, 0), v(1, 1, 1));
+    const st = traceSphere(r, unit, { method: 'stable' });
+    expect(st.t).toBe(1 / Math.sqrt(3));
+    expect(st.t0).toBe(-Math.sqrt(3) / 3);
+    expect(st.originInside).toBe(true);
+    expect(st.root).toBe(1);
+    for (const method of ['robust', 'exact'] as const)
+      expect(traceSphere(r, unit, { method }).t, method).toBe(0.5773502691896257);
+  });
+
+  // Origin on the sphere, ray tangent there: e = (1, 0, 0), d = (0, 1, 0):
+  // A = 1, B = 0, C = 1 − 1 = 0, Δ = 0, so t0 = t1 = 0, and with tMin = 0 the
+  // closed range [0, ∞) holds the root: a hit at t = 0 (±0), p = e, n = (1, 0, 0).
+  test.each(methods)('origin on the sphere, tangent there: a hit at t = 0 (%s, %s)', (method, precision) => {
+    const tr = traceSphere(ray(v(1, 0, 0), v(0, 1, 0)), unit, { method, precision, tMin: 0 });
+    expect(tr.hit).toBe(true);
+    expect(tr.t === 0).toBe(true); // +0 or −0 (textbook's −B − √Δ is −0)
+    expect(tr.t0 === 0 && tr.t1 === 0).toBe(true);
+    expect(tr.normal).toEqual(v(1, 0, 0));
+  });
+
+  // e = (0, 0, −5), d = +z: t0 = 4, t1 = 6 exactly (as 'two roots'). The range
+  // is closed: a root exactly at tMax hits; with tMin = 5 the far root at 6 is
+  // the hit when tMax = 6.
+  test.each(methods)('a root exactly at tMax hits (closed range) (%s, %s)', (method, precision) => {
+    const r = ray(v(0, 0, -5), v(0, 0, 1));
+    const near = traceSphere(r, unit, { method, precision, tMax: 4 });
+    expect([near.hit, near.t, near.root]).toEqual([true, 4, 0]);
+    const far = traceSphere(r, unit, { method, precision, tMin: 5, tMax: 6 });
+    expect([far.hit, far.t, far.root]).toEqual([true, 6, 1]);
+    // just inside the roots' gap: no root in [4.5, 5.5]
+    expect(traceSphere(r, unit, { method, precision, tMin: 4.5, tMax: 5.5 }).hit).toBe(false);
+  });
+});

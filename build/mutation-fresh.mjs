@@ -1,0 +1,102 @@
+// node build/mutation-fresh.mjs [--write]
+//
+// Keeps docs/mutation.md honest about which code its scores are for. For each
+// kernel file of src/math it compares the file as it is now with the source
+// Stryker mutated in the last run on record (docs/mutation/stryker-incremental.json
+// keeps each mutated file's full source beside its mutants):
+//
+//   current  the same text: the score shown is this code's;
+//   stale    the file has changed since (a kernel change without a re-run):
+//            the score shown is the old code's, and says so;
+//   not run  no run on record covers the file.
+//
+// The table between the freshness markers in docs/mutation.md is written by
+// `--write` from those facts. Without `--write` (CI, via .ci/mutation-fresh)
+// the script fails when the committed table differs from what it would write:
+// a kernel change that leaves a score looking current fails CI until the table
+// says "stale" (or `npm run mutate` makes it current again). It compares text,
+// not dates, so it needs no git history, and a comment-only change counts as a
+// change (re-run: the incremental file makes that quick). Why not fail on every
+// stale file: a full run takes hours on two cores (docs/mutation.md), so a gate
+// on it would stop every kernel change from landing for hours.
+import { readFileSync, writeFileSync } from 'node:fs';
+
+export const KERNELS = [
+  'src/math/sphere.ts',
+  'src/math/sphere32.ts',
+  'src/math/triangle.ts',
+  'src/math/triangle32.ts',
+  'src/math/float32.ts',
+  'src/math/robust.ts',
+  'src/math/robustTriangle.ts',
+  'src/math/exact.ts',
+  'src/math/validate.ts',
+];
+const GOAL = 85;
+const DOC = 'docs/mutation.md';
+const INCREMENTAL = 'docs/mutation/stryker-incremental.json';
+const BEGIN = '<!-- freshness:begin (node build/mutation-fresh.mjs --write) -->';
+const END = '<!-- freshness:end -->';
+
+/** Stryker's score: killed and timed-out over every mutant but ignored and compile/runtime errors. */
+function score(mutants) {
+  const killed = mutants.filter((m) => m.status === 'Killed' || m.status === 'Timeout').length;
+  const valid = mutants.filter((m) => !['Ignored', 'CompileError', 'RuntimeError'].includes(m.status)).length;
+  return { killed, valid, pct: valid ? (100 * killed) / valid : NaN };
+}
+
+function table() {
+  const files = JSON.parse(readFileSync(INCREMENTAL, 'utf8')).files;
+  const rows = [
+    '| kernel file | mutation result | score | killed / valid | goal (≥ 85%) |',
+    '| --- | --- | ---: | ---: | --- |',
+  ];
+  const counts = { current: 0, stale: 0, 'not run': 0 };
+  for (const path of KERNELS) {
+    const f = files[path];
+    let src;
+    try {
+      src = readFileSync(path, 'utf8');
+    } catch {
+      continue; // a kernel file that no longer exists
+    }
+    if (!f) {
+      counts['not run']++;
+      rows.push(`| ${path} | not run | — | — | — |`);
+      continue;
+    }
+    const state = f.source === src ? 'current' : 'stale';
+    counts[state]++;
+    const s = score(f.mutants);
+    const goal = state === 'current' ? (s.pct >= GOAL ? 'met' : 'missed') : 'unknown (code changed)';
+    const shown = state === 'current' ? `${s.pct.toFixed(1)}%` : `(${s.pct.toFixed(1)}% of an older version)`;
+    rows.push(`| ${path} | ${state} | ${shown} | ${s.killed} / ${s.valid} | ${goal} |`);
+  }
+  rows.push('');
+  rows.push(
+    `${counts.current} of the kernel files' scores are for the code as it is, ${counts.stale} stale (the file changed after its run), ${counts['not run']} not run.`,
+  );
+  return rows.join('\n');
+}
+
+const doc = readFileSync(DOC, 'utf8');
+const a = doc.indexOf(BEGIN),
+  b = doc.indexOf(END);
+if (a < 0 || b < a) {
+  console.error(`${DOC} has no freshness table (markers ${BEGIN} … ${END})`);
+  process.exit(1);
+}
+// prettier would realign the table: the block is left as written.
+const want = `${BEGIN}\n<!-- prettier-ignore-start -->\n\n${table()}\n\n<!-- prettier-ignore-end -->\n${END}`;
+const have = doc.slice(a, b + END.length);
+if (process.argv.includes('--write')) {
+  writeFileSync(DOC, doc.slice(0, a) + want + doc.slice(b + END.length));
+  console.log(want);
+} else if (have !== want) {
+  console.error(`${DOC}'s freshness table is not true of the code. It should read:\n\n${want}\n`);
+  console.error('Run npm run mutate (the kernel files changed), or node build/mutation-fresh.mjs --write to mark');
+  console.error('the changed files stale, and commit docs/mutation.md.');
+  process.exit(1);
+} else {
+  console.log(want.split('\n').slice(3, -3).join('\n'));
+}
