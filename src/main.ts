@@ -73,19 +73,22 @@ const sidePanels: Panel[] = [
 ];
 const panels: Panel[] = [header, announcer, ...stagePanels, ...sidePanels];
 
-document
-  .getElementById('app')!
-  .append(
-    header.el,
-    noticeEl,
-    announcer.el,
+document.getElementById('app')!.append(
+  header.el,
+  noticeEl,
+  announcer.el,
+  h(
+    'main',
+    { class: 'layout' },
+    h('div', { class: 'stage' }, viewEl, viewMsg, ...stagePanels.map((p) => p.el)),
     h(
-      'main',
-      { class: 'layout' },
-      h('div', { class: 'stage' }, viewEl, viewMsg, ...stagePanels.map((p) => p.el)),
-      h('div', { class: 'side' }, ...sidePanels.map((p) => p.el)),
+      'div',
+      // It scrolls on its own: focusable, so the keyboard can scroll it too (axe: scrollable-region-focusable).
+      { class: 'side', tabindex: '0', role: 'region', 'aria-label': 'Formulas and numbers' },
+      ...sidePanels.map((p) => p.el),
     ),
-  );
+  ),
+);
 showNotices(notices);
 showFullValues(document);
 

@@ -287,7 +287,7 @@ describe('the page', () => {
     expect(bary).toBeLessThanOrEqual(4);
     // robust timed against the methods it refines, as the CLI does
     expect(await page.textContent('[data-panel="speed"] [role="status"]')).toMatch(
-      /robust runs at \d\.\d\d× stable’s throughput and \d\.\d\d× watertight’s/,
+      /robust \(t certified within 4 ulps\) runs at \d\.\d\d× stable’s throughput and \d\.\d\d× watertight’s/,
     );
     await page.locator('[data-panel="speed"]').screenshot({ path: 'test-results/speed-vs-error.png' });
     expect(log.errors).toEqual([]);
