@@ -6,17 +6,18 @@ import tseslint from 'typescript-eslint';
 // bench's three.js peer in src/bench/peers:
 //
 //   math    ← nothing (no packages either)
-//   state   ← math
+//   eye     ← math (eye/bench.ts, the eye's benchmark: also state, bench, node's modules)
+//   state   ← math, eye (the eye's keys: shadow modes, aims, image sizes)
 //   scene   ← math, state, three
 //   bench   ← math, node's modules (bench/peers: math and three)
-//   panels  ← math, state, bench (the speed and crack panels' worker), katex; never three
+//   panels  ← math, state, eye, bench (the speed and crack panels' worker), katex; never three
 //   main.ts ← anything but three (it loads scene/ for the 3D view)
 //
 // A relative import is known by the top-level folder it reaches ("../state/x",
 // "../../math"): folder names inside src/ do not repeat, so this holds at any
 // depth. The same patterns hold static imports (no-restricted-imports) and
 // dynamic import() (layers/dynamic-imports below).
-const FOLDERS = ['math', 'state', 'scene', 'panels', 'bench', 'deck'];
+const FOLDERS = ['math', 'eye', 'state', 'scene', 'panels', 'bench', 'deck'];
 const reaching = (names) => `^(\\.\\./)+(${names.join('|')})(/|\\.ts$|$)`;
 const THREE = { regex: '^three(/|$)', message: 'three.js is imported only by src/scene and src/bench/peers' };
 
@@ -95,7 +96,9 @@ export default tseslint.config(
     },
   },
   { files: ['src/math/**/*.ts'], rules: layer('math', []) },
-  { files: ['src/state/**/*.ts'], rules: layer('state', ['math']) },
+  { files: ['src/eye/**/*.ts'], ignores: ['src/eye/bench.ts'], rules: layer('eye', ['math']) },
+  { files: ['src/eye/bench.ts'], rules: layer('eye', ['math', 'state', 'bench'], { packages: true }) },
+  { files: ['src/state/**/*.ts'], rules: layer('state', ['math', 'eye']) },
   { files: ['src/scene/**/*.ts'], rules: layer('scene', ['math', 'state'], { three: true }) },
   // The bench times math's kernels against three.js; only its peers (src/bench/peers) touch three.js.
   {
@@ -104,7 +107,7 @@ export default tseslint.config(
     rules: layer('bench', ['math'], { packages: true }),
   },
   { files: ['src/bench/peers/**/*.ts'], rules: layer('bench', ['math'], { packages: true, three: true }) },
-  { files: ['src/panels/**/*.ts'], rules: layer('panels', ['math', 'state', 'bench'], { packages: true }) },
+  { files: ['src/panels/**/*.ts'], rules: layer('panels', ['math', 'state', 'eye', 'bench'], { packages: true }) },
   { files: ['src/deck/**/*.ts'], rules: layer('deck', [], { packages: true }) },
   // main.ts sits in src/ itself: its imports start with ./ and it may reach every layer.
   {

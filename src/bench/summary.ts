@@ -2,12 +2,13 @@
 // the page's Speed vs error table (small and dependency-free, so the page's
 // main bundle can use it without the report's renderers).
 
+import type { Kind } from '../math';
 import type { FamilyStats } from './hardcases';
 
 export interface Entry {
   /** e.g. "stable float64", "three.js Ray" */
   name: string;
-  kind: 'sphere' | 'triangle';
+  kind: Kind;
   mTestsPerS: number;
   /** ratio to three.js's test in the same run */
   ratio: number;

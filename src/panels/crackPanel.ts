@@ -4,6 +4,7 @@
 // pixels: the method misses every triangle where exact arithmetic hits one.
 
 import { CRACK, FALSE_HIT, type CrackImage } from '../bench/crackImage';
+import { methodsOf } from '../math';
 import { h, setText } from './dom';
 import type { Panel } from './panel';
 import { loadBenchWorker, startWorker } from './workers';
@@ -98,12 +99,8 @@ export class CrackPanel implements Panel {
       method: select(
         'method',
         'Method',
-        [
-          ['cramer', 'cramer'],
-          ['moller-trumbore', 'moller-trumbore'],
-          ['watertight', 'watertight'],
-          ['robust', 'robust'],
-        ],
+        // Every triangle method with a batch kernel, from the registry (exact has none).
+        methodsOf('triangle', { batch: true }).map((m): Choice => [m, m]),
         'moller-trumbore',
       ),
       precision: select(

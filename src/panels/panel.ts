@@ -6,7 +6,7 @@
 
 import type { Model } from '../state/model';
 import type { AppState } from '../state/state';
-import { STEPS, visibleRows } from '../state/steps';
+import { STEPS, visibleRows, type Step } from '../state/steps';
 import { toggleClass } from './dom';
 
 export interface Panel {
@@ -42,7 +42,7 @@ export class StepRows {
 
   constructor(
     private readonly el: HTMLElement,
-    private readonly panel: 'sphere' | 'triangle',
+    private readonly panel: Step['panel'],
   ) {
     if (typeof ResizeObserver !== 'undefined') new ResizeObserver(() => this.reveal()).observe(el);
   }

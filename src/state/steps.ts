@@ -24,7 +24,7 @@ export const STEPS: Step[] = [
 ];
 
 /** The rows of `panel` visible at step n (0: all). */
-export function visibleRows(panel: 'sphere' | 'triangle', n: number): Set<string> | null {
+export function visibleRows(panel: Step['panel'], n: number): Set<string> | null {
   if (n <= 0) return null;
   const rows = new Set<string>();
   for (let i = 0; i < Math.min(n, STEPS.length); i++)
