@@ -6,8 +6,9 @@ import { defineConfig } from 'vitest/config';
 export default defineConfig({
   test: {
     include: ['tests/math/**/*.test.ts', 'tests/stability/**/*.test.ts'],
-    // purity reads the sources, which Stryker has instrumented (with globalThis): it checks files, not behaviour
-    exclude: ['tests/math/purity.test.ts'],
+    // purity and generated read the sources as text, which Stryker has
+    // instrumented (globalThis, // @ts-nocheck): they check files, not behaviour
+    exclude: ['tests/math/purity.test.ts', 'tests/math/generated.test.ts'],
     environment: 'node',
     // Instrumented code runs several times slower than plain.
     testTimeout: 120_000,
