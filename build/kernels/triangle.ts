@@ -26,7 +26,13 @@
 //
 // Written for V8, as sphere.ts's kernels are: inputs from outside the loop
 // read once and the output picked without a branch (unrolling did not help
-// here: measured, the loops hold too many values for the registers).
+// here: measured, the loops hold too many values for the registers). Inside
+// the loop, NaN is written 0 / 0: the global NaN, read in a branch the
+// benchmark never takes, compiled to a generic global lookup whose result
+// joined 1/M's, so every 1/M was boxed in a fresh heap number (a heap
+// allocation per ray; measured +25% without it). cull === true, not cull
+// alone: V8 tests the truth of a bare parameter of unknown type in full on
+// every pass.
 
 import type { TriangleKernel } from '../../src/math/registry';
 import type { TriangleSteps } from '../../src/math/types';
@@ -143,12 +149,13 @@ export const triangleCramer: TriangleKernel = function (rays, tris, out, n, tMin
     const blkc = b * l - k * c;
     // M = 0: the ray is parallel to the plane, or the triangle is degenerate.
     // One division shared by β, γ and t (each then has two roundings, not
-    // one; the bound below counts them). M = 0 gives NaN for all three.
-    const invM = M === 0 ? NaN : 1 / M;
+    // one; the bound below counts them). M = 0 gives NaN for all three
+    // (0 / 0, not the global NaN: see the top of this file).
+    const invM = M === 0 ? 0 / 0 : 1 / M;
     const beta = (j * eihf + k * gfdi + l * dheg) * invM;
     const gamma = (i * akjb + h * jcal + g * blkc) * invM;
     const t = -(f * akjb + e * jcal + d * blkc) * invM;
-    const culled = cull && M > 0;
+    const culled = cull === true && M > 0;
     // (b − a) × (c − a) from the entries (a..f are −(b − a) and −(c − a):
     // the same products, bit for bit, as validate.ts's).
     const nx = b * f - c * e,
@@ -208,12 +215,13 @@ export const triangleMollerTrumbore: TriangleKernel = function (rays, tris, out,
     const qx = sy * e1z - sz * e1y;
     const qy = sz * e1x - sx * e1z;
     const qz = sx * e1y - sy * e1x;
-    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
-    const inv = det === 0 ? NaN : 1 / det;
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+    // (0 / 0 is NaN: see the top of this file).
+    const inv = det === 0 ? 0 / 0 : 1 / det;
     const beta = (sx * px + sy * py + sz * pz) * inv;
     const gamma = (dx * qx + dy * qy + dz * qz) * inv;
     const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
-    const culled = cull && det < 0;
+    const culled = cull === true && det < 0;
     // n = e1 × e2, validate.ts's degenerate test on the same differences (a NaN n: NaN input, a miss anyway).
     const nx = e1y * e2z - e1z * e2y,
       ny = e1z * e2x - e1x * e2z,
@@ -319,12 +327,13 @@ export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, 
       continue;
     }
     const det = U + V + W;
-    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
-    const inv = det === 0 ? NaN : 1 / det;
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+    // (0 / 0 is NaN: see the top of this file).
+    const inv = det === 0 ? 0 / 0 : 1 / det;
     const Sz = 1 / dkz;
     const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
     const t = T * inv;
-    const culled = cull && det < 0;
+    const culled = cull === true && det < 0;
     // (b − a) × (c − a) as validate.ts forms it, from the unpermuted input.
     const e1x = tris[pj + 3] - tris[pj],
       e1y = tris[pj + 4] - tris[pj + 1],

@@ -51,12 +51,13 @@ export const triangleCramer32: TriangleKernel = function (rays, tris, out, n, tM
     const blkc = fr(fr(b * l) - fr(k * c));
     // M = 0: the ray is parallel to the plane, or the triangle is degenerate.
     // One division shared by β, γ and t (each then has two roundings, not
-    // one; the bound below counts them). M = 0 gives NaN for all three.
-    const invM = M === 0 ? NaN : fr(1 / M);
+    // one; the bound below counts them). M = 0 gives NaN for all three
+    // (0 / 0, not the global NaN: see the top of this file).
+    const invM = M === 0 ? fr(0 / 0) : fr(1 / M);
     const beta = fr(fr(fr(fr(j * eihf) + fr(k * gfdi)) + fr(l * dheg)) * invM);
     const gamma = fr(fr(fr(fr(i * akjb) + fr(h * jcal)) + fr(g * blkc)) * invM);
     const t = fr(-fr(fr(fr(f * akjb) + fr(e * jcal)) + fr(d * blkc)) * invM);
-    const culled = cull && M > 0;
+    const culled = cull === true && M > 0;
     // (b − a) × (c − a) from the entries (a..f are −(b − a) and −(c − a):
     // the same products, bit for bit, as validate.ts's).
     const nx = fr(fr(b * f) - fr(c * e)),
@@ -108,12 +109,13 @@ export const triangleMollerTrumbore32: TriangleKernel = function (rays, tris, ou
     const qx = fr(fr(sy * e1z) - fr(sz * e1y));
     const qy = fr(fr(sz * e1x) - fr(sx * e1z));
     const qz = fr(fr(sx * e1y) - fr(sy * e1x));
-    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
-    const inv = det === 0 ? NaN : fr(1 / det);
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+    // (0 / 0 is NaN: see the top of this file).
+    const inv = det === 0 ? fr(0 / 0) : fr(1 / det);
     const beta = fr(fr(fr(fr(sx * px) + fr(sy * py)) + fr(sz * pz)) * inv);
     const gamma = fr(fr(fr(fr(dx * qx) + fr(dy * qy)) + fr(dz * qz)) * inv);
     const t = fr(fr(fr(fr(e2x * qx) + fr(e2y * qy)) + fr(e2z * qz)) * inv);
-    const culled = cull && det < 0;
+    const culled = cull === true && det < 0;
     // n = e1 × e2, validate.ts's degenerate test on the same differences (a NaN n: NaN input, a miss anyway).
     const nx = fr(fr(e1y * e2z) - fr(e1z * e2y)),
       ny = fr(fr(e1z * e2x) - fr(e1x * e2z)),
@@ -201,12 +203,13 @@ export const triangleWatertight32: TriangleKernel = function (rays, tris, out, n
       continue;
     }
     const det = fr(fr(U + V) + W);
-    // det = 0: the ray is parallel to the plane, or the triangle is degenerate.
-    const inv = det === 0 ? NaN : fr(1 / det);
+    // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+    // (0 / 0 is NaN: see the top of this file).
+    const inv = det === 0 ? fr(0 / 0) : fr(1 / det);
     const Sz = fr(1 / dkz);
     const T = fr(fr(fr(U * fr(Sz * Akz)) + fr(V * fr(Sz * Bkz))) + fr(W * fr(Sz * Ckz)));
     const t = fr(T * inv);
-    const culled = cull && det < 0;
+    const culled = cull === true && det < 0;
     // (b − a) × (c − a) as validate.ts forms it, from the unpermuted input.
     const e1x = fr(fr(tris[pj + 3]) - fr(tris[pj])),
       e1y = fr(fr(tris[pj + 4]) - fr(tris[pj + 1])),
