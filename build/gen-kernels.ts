@@ -67,6 +67,8 @@ class Emitter {
   inputs = new Set<string>();
   /** While emitting a copy of an unrolled loop body: identifiers replaced (locals renamed, loop variables offset). */
   subst = new Map<string, string>();
+  /** While emitting the batch copy of a loop marked `// split steps`: `if (s !== undefined) …` statements are dropped. */
+  dropSteps = false;
 
   constructor(path: string, text: string, precision: Precision) {
     this.text = text;
@@ -211,6 +213,7 @@ class Emitter {
       if (Math.fround(v) !== v) this.fail(node, `the literal ${node.text} is not a float32 (mark it F32 ? … : …)`);
     }
     if (ts.isIfStatement(node)) {
+      if (this.dropSteps && !node.elseStatement && node.expression.getText(this.sf) === 's !== undefined') return '';
       const c = this.constant(node.expression);
       // Folded as the else of another if: keep it one statement.
       const wrap = (x: string) => (ts.isIfStatement(node.parent) && node.parent.elseStatement === node ? `{${x}}` : x);
@@ -228,10 +231,26 @@ class Emitter {
       if (c !== undefined) return `(${this.gen(c ? node.whenTrue : node.whenFalse, round)})`;
     }
     if (ts.isForStatement(node)) {
+      const trivia = this.text.slice(node.pos, node.getStart(this.sf));
       // `// unroll N`, or `// unroll N float64` for the float64 kernel only.
-      const unroll = /\/\/ unroll (\d+)( float64)?/.exec(this.text.slice(node.pos, node.getStart(this.sf)));
-      if (unroll && !(unroll[2] && f32)) return this.unrolled(node, Number(unroll[1]), round);
-      return this.splice(node, round, (k) => (k === node.statement ? round : false));
+      const unroll = /\/\/ unroll (\d+)( float64)?/.exec(trivia);
+      const plain = () => this.splice(node, round, (k) => (k === node.statement ? round : false));
+      const batch = () => (unroll && !(unroll[2] && f32) ? this.unrolled(node, Number(unroll[1]), round) : plain());
+      // `// split steps`: the loop twice, as written for a trace (steps given)
+      // and, for the batch, without its `if (s !== undefined) …` statements.
+      // A step written in the loop keeps every value it shows alive to the
+      // end of the pass, on the stack for V8's deoptimizer, even when no
+      // steps are given (measured: textbook 12% faster without).
+      if (/\/\/ split steps/.test(trivia)) {
+        const traced = plain();
+        this.dropSteps = true;
+        const fast = batch();
+        this.dropSteps = false;
+        const head =
+          '// With steps (a trace), as written; without, the same loop without the steps (split by build/gen-kernels.ts).';
+        return `if (s !== undefined) {\n${head}\n${traced}\n} else ${fast.startsWith('{') ? fast : `{\n${fast}\n}`}`;
+      }
+      return batch();
     }
     if (ts.isElementAccessExpression(node)) {
       const s = this.splice(node, round, (k) => (k === node.argumentExpression ? false : round));
@@ -402,8 +421,8 @@ function emit(templatePath: string, f64Path: string, precision: Precision): stri
       /\n(import )/,
       `\nimport { ${helpers.join(', ')} } from './${f64Path.replace('src/math/', '').replace(/\.ts$/, '')}';\n$1`,
     );
-  // The unroll directives are spent: drop them.
-  out = out.replace(/\n[ \t]*\/\/ unroll \d+( float64)?[ \t]*(?=\n)/g, '');
+  // The unroll and split directives are spent: drop them.
+  out = out.replace(/\n[ \t]*\/\/ (unroll \d+( float64)?|split steps)[ \t]*(?=\n)/g, '');
   // An unrolled copy reads rays[(i + 6) + 3]: fold the constants (rays[i + 9]).
   out = out.replace(/\[\((\w+) \+ (\d+)\) \+ (\d+)\]/g, (_, v, a, b) => `[${v} + ${Number(a) + Number(b)}]`);
   return pruneImports(constify(out));

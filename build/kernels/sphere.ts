@@ -27,7 +27,10 @@
 // output is picked without a branch (a hit is a coin toss on the benchmark's
 // scene, and a mispredicted branch costs more than the arithmetic); the loops
 // marked `unroll N` run N rays per pass, interleaved, for the out-of-order core to
-// overlap their division and square-root chains (build/gen-kernels.ts writes the copies).
+// overlap their division and square-root chains (build/gen-kernels.ts writes the copies); the
+// loops marked `split steps` are written twice, for a trace as here and for
+// the batch without the `if (s !== undefined)` steps, whose values V8 would
+// otherwise keep on the stack for every ray (textbook +14%, measured).
 
 import { bit } from '../../src/math/bits';
 import type { SphereKernel } from '../../src/math/registry';
@@ -116,6 +119,7 @@ export const sphereTextbook: SphereKernel = function (rays, spheres, out, n, tMi
     hi = tMax,
     sel = PICK;
   let hits = 0;
+  // split steps
   // unroll 4
   for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
     const dx = rays[i + 3],

@@ -40,7 +40,39 @@ export const sphereTextbook32: SphereKernel = function (rays, spheres, out, n, t
     hi = tMax,
     sel = PICK;
   let hits = 0;
-  {
+  if (s !== undefined) {
+    // With steps (a trace), as written; without, the same loop without the steps (split by build/gen-kernels.ts).
+    for (let k = 0, i = 0, j = 0; k < n; k++, i += 6, j += 4) {
+      const dx = fr(rays[i + 3]),
+        dy = fr(rays[i + 4]),
+        dz = fr(rays[i + 5]);
+      const r = fr(spheres[j + 3]);
+      const fx = fr(fr(rays[i]) - fr(spheres[j]));
+      const fy = fr(fr(rays[i + 1]) - fr(spheres[j + 1]));
+      const fz = fr(fr(rays[i + 2]) - fr(spheres[j + 2]));
+      const A = fr(fr(fr(dx * dx) + fr(dy * dy)) + fr(dz * dz));
+      const B = fr(2 * fr(fr(fr(dx * fx) + fr(dy * fy)) + fr(dz * fz)));
+      const C = fr(fr(fr(fr(fx * fx) + fr(fy * fy)) + fr(fz * fz)) - fr(r * r));
+      const disc = fr(fr(B * B) - fr(fr(4 * A) * C));
+      // disc < 0 (or NaN): no real root; √ gives NaN and every test below fails.
+      const sq = fr(Math.sqrt(disc));
+      // Rounding is monotonic and 2A > 0, so t0 ≤ t1 holds as computed.
+      // One division, 1/(2A), shared by both roots (each root then has two
+      // roundings where (−B ∓ √disc)/(2A) has one; the bound counts them).
+      const inv2A = fr(0.5 / A);
+      const t0 = fr(fr(-B - sq) * inv2A);
+      const t1 = fr(fr(-B + sq) * inv2A);
+      // The nearest root ≥ tMin: t0, unless it lies below tMin (the origin
+      // inside, or the sphere behind: rare, so this branch predicts well); a
+      // NaN t0 stays, and misses.
+      const t = t0 < lo ? t1 : t0;
+      const hit = +(t >= lo) & +(t <= hi) & +(r > 0);
+      if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
+      // t for a hit, +Infinity (sel[0]) for a miss, without a branch.
+      out[k] = ((sel[1] = t), sel[hit]);
+      hits += hit;
+    }
+  } else {
     let k = 0,
       i = 0,
       j = 0;
@@ -121,10 +153,7 @@ export const sphereTextbook32: SphereKernel = function (rays, spheres, out, n, t
       const hit_1 = +(t_1 >= lo) & +(t_1 <= hi) & +(r_1 > 0);
       const hit_2 = +(t_2 >= lo) & +(t_2 <= hi) & +(r_2 > 0);
       const hit_3 = +(t_3 >= lo) & +(t_3 <= hi) & +(r_3 > 0);
-      if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
-      if (s !== undefined) fillSphere(s, A_1, B_1, C_1, disc_1, NaN, t0_1, t1_1);
-      if (s !== undefined) fillSphere(s, A_2, B_2, C_2, disc_2, NaN, t0_2, t1_2);
-      if (s !== undefined) fillSphere(s, A_3, B_3, C_3, disc_3, NaN, t0_3, t1_3);
+
       // t for a hit, +Infinity (sel[0]) for a miss, without a branch.
       out[k] = ((sel[1] = t), sel[hit]);
       out[k + 1] = ((sel[1] = t_1), sel[hit_1]);
@@ -160,7 +189,6 @@ export const sphereTextbook32: SphereKernel = function (rays, spheres, out, n, t
       // NaN t0 stays, and misses.
       const t = t0 < lo ? t1 : t0;
       const hit = +(t >= lo) & +(t <= hi) & +(r > 0);
-      if (s !== undefined) fillSphere(s, A, B, C, disc, NaN, t0, t1);
       // t for a hit, +Infinity (sel[0]) for a miss, without a branch.
       out[k] = ((sel[1] = t), sel[hit]);
       hits += hit;
