@@ -29,8 +29,11 @@
 // The trace says why with validate.ts's test before it calls the kernel.
 //
 // Written for V8, as sphere.ts's kernels are: inputs from outside the loop
-// read once and the output picked without a branch (unrolling did not help
-// here: measured, the loops hold too many values for the registers). Inside
+// read once and the output picked without a branch. Unrolling ×2 slows
+// cramer and Möller–Trumbore (−12%, measured: their loops hold too many
+// values for the registers) but speeds watertight up (+21%: its permuted
+// reads hang on a chain of dependent loads and comparisons, which two rays
+// per pass overlap). Inside
 // the loop, NaN is written 0 / 0: the global NaN, read in a branch the
 // benchmark never takes, compiled to a generic global lookup whose result
 // joined 1/M's, so every 1/M was boxed in a fresh heap number (a heap
@@ -267,84 +270,336 @@ export const triangleWatertight: TriangleKernel = function (rays, tris, out, n, 
     hi = tMax,
     sel = PICK;
   let hits = 0;
-  for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
-    const dx = rays[ri + 3],
-      dy = rays[ri + 4],
-      dz = rays[ri + 5];
-    // kz: the dimension where |d| is largest (the first on ties), (kx, ky,
-    // kz) a cyclic permutation of (x, y, z); kx and ky swap when d_kz < 0
-    // (or NaN), which mirrors the projection and keeps front faces at
-    // det > 0. Chosen without a branch (a ray's direction is random on the
-    // benchmark's scene) and read as indices into the packed arrays (the
-    // paper and pbrt-v4 index the same way).
-    const adx = Math.abs(dx),
-      ady = Math.abs(dy),
-      adz = Math.abs(dz);
-    const xMax = +(adx >= ady) & +(adx >= adz);
-    const yMax = (xMax ^ 1) & +(ady >= adz);
-    const kz = ((xMax ^ 1) * (2 - yMax)) | 0;
-    const dkz = rays[ri + 3 + kz];
-    const flip = +(dkz >= 0) ^ 1;
-    const kx = ((kz + 1 + flip) % 3) | 0,
-      ky = ((kz + 2 - flip) % 3) | 0;
-    // Shear so the ray becomes the +kz axis.
-    const Sx = rays[ri + 3 + kx] / dkz;
-    const Sy = rays[ri + 3 + ky] / dkz;
-    // The vertices relative to the origin, permuted, then sheared.
-    const ox = rays[ri + kx],
-      oy = rays[ri + ky],
-      oz = rays[ri + kz];
-    const Akz = tris[pj + kz] - oz,
-      Bkz = tris[pj + 3 + kz] - oz,
-      Ckz = tris[pj + 6 + kz] - oz;
-    const Ax = tris[pj + kx] - ox - Sx * Akz,
-      Ay = tris[pj + ky] - oy - Sy * Akz;
-    const Bx = tris[pj + 3 + kx] - ox - Sx * Bkz,
-      By = tris[pj + 3 + ky] - oy - Sy * Bkz;
-    const Cx = tris[pj + 6 + kx] - ox - Sx * Ckz,
-      Cy = tris[pj + 6 + ky] - oy - Sy * Ckz;
-    // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
-    const U = Cx * By - Cy * Bx;
-    const V = Ax * Cy - Ay * Cx;
-    const W = Bx * Ay - By * Ax;
-    // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
-    const outside = (+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0));
-    // Without steps to fill, an outside ray stops here, before the division
-    // (as in the paper); with steps the page needs det, t, α, β, γ anyway.
-    // (A branch, unlike cramer's branch-free verdict: skipping a division and
-    // the rest for most rays wins; measured.)
-    if (outside === 1 && s === undefined) {
-      out[m] = Infinity;
-      continue;
+  if (s !== undefined) {
+    // With steps (a trace), as written; without, the same loop without the steps (split by build/gen-kernels.ts).
+    for (let m = 0, ri = 0, pj = 0; m < n; m++, ri += 6, pj += 9) {
+      const dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      // kz: the dimension where |d| is largest (the first on ties), (kx, ky,
+      // kz) a cyclic permutation of (x, y, z); kx and ky swap when d_kz < 0
+      // (or NaN), which mirrors the projection and keeps front faces at
+      // det > 0. Chosen without a branch (a ray's direction is random on the
+      // benchmark's scene) and read as indices into the packed arrays (the
+      // paper and pbrt-v4 index the same way).
+      const adx = Math.abs(dx),
+        ady = Math.abs(dy),
+        adz = Math.abs(dz);
+      const xMax = +(adx >= ady) & +(adx >= adz);
+      const yMax = (xMax ^ 1) & +(ady >= adz);
+      const kz = ((xMax ^ 1) * (2 - yMax)) | 0;
+      const dkz = rays[ri + 3 + kz];
+      const flip = +(dkz >= 0) ^ 1;
+      const kx = ((kz + 1 + flip) % 3) | 0,
+        ky = ((kz + 2 - flip) % 3) | 0;
+      // Shear so the ray becomes the +kz axis.
+      const Sx = rays[ri + 3 + kx] / dkz;
+      const Sy = rays[ri + 3 + ky] / dkz;
+      // The vertices relative to the origin, permuted, then sheared.
+      const ox = rays[ri + kx],
+        oy = rays[ri + ky],
+        oz = rays[ri + kz];
+      // The vertices, permuted, each coordinate read once.
+      const ax = tris[pj + kx],
+        ay = tris[pj + ky],
+        az = tris[pj + kz];
+      const bx = tris[pj + 3 + kx],
+        by = tris[pj + 3 + ky],
+        bz = tris[pj + 3 + kz];
+      const cx = tris[pj + 6 + kx],
+        cy = tris[pj + 6 + ky],
+        cz = tris[pj + 6 + kz];
+      const Akz = az - oz,
+        Bkz = bz - oz,
+        Ckz = cz - oz;
+      const Ax = ax - ox - Sx * Akz,
+        Ay = ay - oy - Sy * Akz;
+      const Bx = bx - ox - Sx * Bkz,
+        By = by - oy - Sy * Bkz;
+      const Cx = cx - ox - Sx * Ckz,
+        Cy = cy - oy - Sy * Ckz;
+      // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
+      const U = Cx * By - Cy * Bx;
+      const V = Ax * Cy - Ay * Cx;
+      const W = Bx * Ay - By * Ax;
+      // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
+      // An outside ray does not stop here (the paper's early exit): on the
+      // benchmark's scene 70% of the rays are outside, at random (β, γ drawn
+      // from [−0.3, 1]), so the branch was mispredicted often; computing det and t for every ray, branch-free and
+      // two rays per pass, is faster (measured: +9% without the exit, +21%
+      // more unrolled).
+      const outside = (+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0));
+      const det = U + V + W;
+      // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+      // (0 / 0 is NaN: see the top of this file).
+      const inv = det === 0 ? 0 / 0 : 1 / det;
+      const Sz = 1 / dkz;
+      const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
+      const t = T * inv;
+      const culled = cull === true && det < 0;
+      // (b − a) × (c − a) from the permuted coordinates: a cyclic permutation
+      // of the axes permutes the cross product's components, each formed from
+      // the same two products as validate.ts forms it, and the kx/ky swap
+      // negates them as well (fl(xy − zw) = −fl(zw − xy)), so n is the zero
+      // vector exactly when validate.ts's is.
+      const e1x = bx - ax,
+        e1y = by - ay,
+        e1z = bz - az;
+      const e2x = cx - ax,
+        e2y = cy - ay,
+        e2z = cz - az;
+      const nx = e1y * e2z - e1z * e2y,
+        ny = e1z * e2x - e1x * e2z,
+        nz = e1x * e2y - e1y * e2x;
+      const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
+      if (s !== undefined) {
+        fillCommon(s, V * inv, W * inv, U * inv, t, det, det > 0, culled);
+        clearCramer(s);
+      }
+      // Sz = 0 exactly when d_kz is ±∞ (1/x of a finite double is never 0):
+      // the shear would then flatten an infinite d into a finite picture.
+      const hit = (outside ^ 1) & +!culled & +(t >= lo) & +(t <= hi) & valid & +(Sz !== 0);
+      out[m] = ((sel[1] = t + 0), sel[hit]);
+      hits += hit;
     }
-    const det = U + V + W;
-    // det = 0: the ray is parallel to the plane, or the triangle is degenerate
-    // (0 / 0 is NaN: see the top of this file).
-    const inv = det === 0 ? 0 / 0 : 1 / det;
-    const Sz = 1 / dkz;
-    const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
-    const t = T * inv;
-    const culled = cull === true && det < 0;
-    // (b − a) × (c − a) as validate.ts forms it, from the unpermuted input.
-    const e1x = tris[pj + 3] - tris[pj],
-      e1y = tris[pj + 4] - tris[pj + 1],
-      e1z = tris[pj + 5] - tris[pj + 2];
-    const e2x = tris[pj + 6] - tris[pj],
-      e2y = tris[pj + 7] - tris[pj + 1],
-      e2z = tris[pj + 8] - tris[pj + 2];
-    const nx = e1y * e2z - e1z * e2y,
-      ny = e1z * e2x - e1x * e2z,
-      nz = e1x * e2y - e1y * e2x;
-    const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
-    if (s !== undefined) {
-      fillCommon(s, V * inv, W * inv, U * inv, t, det, det > 0, culled);
-      clearCramer(s);
+  } else {
+    let m = 0,
+      ri = 0,
+      pj = 0;
+    // 2 at a time (unrolled by build/gen-kernels.ts), then the rest
+    for (; m + 1 < n; m += 2, ri += 12, pj += 18) {
+      const dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      const dx_1 = rays[ri + 9],
+        dy_1 = rays[ri + 10],
+        dz_1 = rays[ri + 11];
+      // kz: the dimension where |d| is largest (the first on ties), (kx, ky,
+      // kz) a cyclic permutation of (x, y, z); kx and ky swap when d_kz < 0
+      // (or NaN), which mirrors the projection and keeps front faces at
+      // det > 0. Chosen without a branch (a ray's direction is random on the
+      // benchmark's scene) and read as indices into the packed arrays (the
+      // paper and pbrt-v4 index the same way).
+      const adx = Math.abs(dx),
+        ady = Math.abs(dy),
+        adz = Math.abs(dz);
+      const adx_1 = Math.abs(dx_1),
+        ady_1 = Math.abs(dy_1),
+        adz_1 = Math.abs(dz_1);
+      const xMax = +(adx >= ady) & +(adx >= adz);
+      const xMax_1 = +(adx_1 >= ady_1) & +(adx_1 >= adz_1);
+      const yMax = (xMax ^ 1) & +(ady >= adz);
+      const yMax_1 = (xMax_1 ^ 1) & +(ady_1 >= adz_1);
+      const kz = ((xMax ^ 1) * (2 - yMax)) | 0;
+      const kz_1 = ((xMax_1 ^ 1) * (2 - yMax_1)) | 0;
+      const dkz = rays[ri + 3 + kz];
+      const dkz_1 = rays[ri + 6 + 3 + kz_1];
+      const flip = +(dkz >= 0) ^ 1;
+      const flip_1 = +(dkz_1 >= 0) ^ 1;
+      const kx = ((kz + 1 + flip) % 3) | 0,
+        ky = ((kz + 2 - flip) % 3) | 0;
+      const kx_1 = ((kz_1 + 1 + flip_1) % 3) | 0,
+        ky_1 = ((kz_1 + 2 - flip_1) % 3) | 0;
+      // Shear so the ray becomes the +kz axis.
+      const Sx = rays[ri + 3 + kx] / dkz;
+      const Sx_1 = rays[ri + 6 + 3 + kx_1] / dkz_1;
+      const Sy = rays[ri + 3 + ky] / dkz;
+      const Sy_1 = rays[ri + 6 + 3 + ky_1] / dkz_1;
+      // The vertices relative to the origin, permuted, then sheared.
+      const ox = rays[ri + kx],
+        oy = rays[ri + ky],
+        oz = rays[ri + kz];
+      const ox_1 = rays[ri + 6 + kx_1],
+        oy_1 = rays[ri + 6 + ky_1],
+        oz_1 = rays[ri + 6 + kz_1];
+      // The vertices, permuted, each coordinate read once.
+      const ax = tris[pj + kx],
+        ay = tris[pj + ky],
+        az = tris[pj + kz];
+      const ax_1 = tris[pj + 9 + kx_1],
+        ay_1 = tris[pj + 9 + ky_1],
+        az_1 = tris[pj + 9 + kz_1];
+      const bx = tris[pj + 3 + kx],
+        by = tris[pj + 3 + ky],
+        bz = tris[pj + 3 + kz];
+      const bx_1 = tris[pj + 9 + 3 + kx_1],
+        by_1 = tris[pj + 9 + 3 + ky_1],
+        bz_1 = tris[pj + 9 + 3 + kz_1];
+      const cx = tris[pj + 6 + kx],
+        cy = tris[pj + 6 + ky],
+        cz = tris[pj + 6 + kz];
+      const cx_1 = tris[pj + 9 + 6 + kx_1],
+        cy_1 = tris[pj + 9 + 6 + ky_1],
+        cz_1 = tris[pj + 9 + 6 + kz_1];
+      const Akz = az - oz,
+        Bkz = bz - oz,
+        Ckz = cz - oz;
+      const Akz_1 = az_1 - oz_1,
+        Bkz_1 = bz_1 - oz_1,
+        Ckz_1 = cz_1 - oz_1;
+      const Ax = ax - ox - Sx * Akz,
+        Ay = ay - oy - Sy * Akz;
+      const Ax_1 = ax_1 - ox_1 - Sx_1 * Akz_1,
+        Ay_1 = ay_1 - oy_1 - Sy_1 * Akz_1;
+      const Bx = bx - ox - Sx * Bkz,
+        By = by - oy - Sy * Bkz;
+      const Bx_1 = bx_1 - ox_1 - Sx_1 * Bkz_1,
+        By_1 = by_1 - oy_1 - Sy_1 * Bkz_1;
+      const Cx = cx - ox - Sx * Ckz,
+        Cy = cy - oy - Sy * Ckz;
+      const Cx_1 = cx_1 - ox_1 - Sx_1 * Ckz_1,
+        Cy_1 = cy_1 - oy_1 - Sy_1 * Ckz_1;
+      // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
+      const U = Cx * By - Cy * Bx;
+      const U_1 = Cx_1 * By_1 - Cy_1 * Bx_1;
+      const V = Ax * Cy - Ay * Cx;
+      const V_1 = Ax_1 * Cy_1 - Ay_1 * Cx_1;
+      const W = Bx * Ay - By * Ax;
+      const W_1 = Bx_1 * Ay_1 - By_1 * Ax_1;
+
+      // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
+      // An outside ray does not stop here (the paper's early exit): on the
+      // benchmark's scene 70% of the rays are outside, at random (β, γ drawn
+      // from [−0.3, 1]), so the branch was mispredicted often; computing det and t for every ray, branch-free and
+      // two rays per pass, is faster (measured: +9% without the exit, +21%
+      // more unrolled).
+      const outside = (+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0));
+      const outside_1 = (+(U_1 < 0) | +(V_1 < 0) | +(W_1 < 0)) & (+(U_1 > 0) | +(V_1 > 0) | +(W_1 > 0));
+      const det = U + V + W;
+      const det_1 = U_1 + V_1 + W_1;
+      // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+      // (0 / 0 is NaN: see the top of this file).
+      const inv = det === 0 ? 0 / 0 : 1 / det;
+      const inv_1 = det_1 === 0 ? 0 / 0 : 1 / det_1;
+      const Sz = 1 / dkz;
+      const Sz_1 = 1 / dkz_1;
+      const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
+      const T_1 = U_1 * (Sz_1 * Akz_1) + V_1 * (Sz_1 * Bkz_1) + W_1 * (Sz_1 * Ckz_1);
+      const t = T * inv;
+      const t_1 = T_1 * inv_1;
+      const culled = cull === true && det < 0;
+      const culled_1 = cull === true && det_1 < 0;
+      // (b − a) × (c − a) from the permuted coordinates: a cyclic permutation
+      // of the axes permutes the cross product's components, each formed from
+      // the same two products as validate.ts forms it, and the kx/ky swap
+      // negates them as well (fl(xy − zw) = −fl(zw − xy)), so n is the zero
+      // vector exactly when validate.ts's is.
+      const e1x = bx - ax,
+        e1y = by - ay,
+        e1z = bz - az;
+      const e1x_1 = bx_1 - ax_1,
+        e1y_1 = by_1 - ay_1,
+        e1z_1 = bz_1 - az_1;
+      const e2x = cx - ax,
+        e2y = cy - ay,
+        e2z = cz - az;
+      const e2x_1 = cx_1 - ax_1,
+        e2y_1 = cy_1 - ay_1,
+        e2z_1 = cz_1 - az_1;
+      const nx = e1y * e2z - e1z * e2y,
+        ny = e1z * e2x - e1x * e2z,
+        nz = e1x * e2y - e1y * e2x;
+      const nx_1 = e1y_1 * e2z_1 - e1z_1 * e2y_1,
+        ny_1 = e1z_1 * e2x_1 - e1x_1 * e2z_1,
+        nz_1 = e1x_1 * e2y_1 - e1y_1 * e2x_1;
+      const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
+      const valid_1 = +(nx_1 !== 0) | +(ny_1 !== 0) | +(nz_1 !== 0);
+
+      // Sz = 0 exactly when d_kz is ±∞ (1/x of a finite double is never 0):
+      // the shear would then flatten an infinite d into a finite picture.
+      const hit = (outside ^ 1) & +!culled & +(t >= lo) & +(t <= hi) & valid & +(Sz !== 0);
+      const hit_1 = (outside_1 ^ 1) & +!culled_1 & +(t_1 >= lo) & +(t_1 <= hi) & valid_1 & +(Sz_1 !== 0);
+      out[m] = ((sel[1] = t + 0), sel[hit]);
+      out[m + 1] = ((sel[1] = t_1 + 0), sel[hit_1]);
+      hits += hit;
+      hits += hit_1;
     }
-    // Sz = 0 exactly when d_kz is ±∞ (1/x of a finite double is never 0):
-    // the shear would then flatten an infinite d into a finite picture.
-    const hit = (outside ^ 1) & +!culled & +(t >= lo) & +(t <= hi) & valid & +(Sz !== 0);
-    out[m] = ((sel[1] = t + 0), sel[hit]);
-    hits += hit;
+    for (; m < n; m++, ri += 6, pj += 9) {
+      const dx = rays[ri + 3],
+        dy = rays[ri + 4],
+        dz = rays[ri + 5];
+      // kz: the dimension where |d| is largest (the first on ties), (kx, ky,
+      // kz) a cyclic permutation of (x, y, z); kx and ky swap when d_kz < 0
+      // (or NaN), which mirrors the projection and keeps front faces at
+      // det > 0. Chosen without a branch (a ray's direction is random on the
+      // benchmark's scene) and read as indices into the packed arrays (the
+      // paper and pbrt-v4 index the same way).
+      const adx = Math.abs(dx),
+        ady = Math.abs(dy),
+        adz = Math.abs(dz);
+      const xMax = +(adx >= ady) & +(adx >= adz);
+      const yMax = (xMax ^ 1) & +(ady >= adz);
+      const kz = ((xMax ^ 1) * (2 - yMax)) | 0;
+      const dkz = rays[ri + 3 + kz];
+      const flip = +(dkz >= 0) ^ 1;
+      const kx = ((kz + 1 + flip) % 3) | 0,
+        ky = ((kz + 2 - flip) % 3) | 0;
+      // Shear so the ray becomes the +kz axis.
+      const Sx = rays[ri + 3 + kx] / dkz;
+      const Sy = rays[ri + 3 + ky] / dkz;
+      // The vertices relative to the origin, permuted, then sheared.
+      const ox = rays[ri + kx],
+        oy = rays[ri + ky],
+        oz = rays[ri + kz];
+      // The vertices, permuted, each coordinate read once.
+      const ax = tris[pj + kx],
+        ay = tris[pj + ky],
+        az = tris[pj + kz];
+      const bx = tris[pj + 3 + kx],
+        by = tris[pj + 3 + ky],
+        bz = tris[pj + 3 + kz];
+      const cx = tris[pj + 6 + kx],
+        cy = tris[pj + 6 + ky],
+        cz = tris[pj + 6 + kz];
+      const Akz = az - oz,
+        Bkz = bz - oz,
+        Ckz = cz - oz;
+      const Ax = ax - ox - Sx * Akz,
+        Ay = ay - oy - Sy * Akz;
+      const Bx = bx - ox - Sx * Bkz,
+        By = by - oy - Sy * Bkz;
+      const Cx = cx - ox - Sx * Ckz,
+        Cy = cy - oy - Sy * Ckz;
+      // Edge functions: twice the signed areas of the sub-triangles seen along the ray.
+      const U = Cx * By - Cy * Bx;
+      const V = Ax * Cy - Ay * Cx;
+      const W = Bx * Ay - By * Ax;
+      // Outside: the edge functions have mixed signs (a zero is on the edge, inside).
+      // An outside ray does not stop here (the paper's early exit): on the
+      // benchmark's scene 70% of the rays are outside, at random (β, γ drawn
+      // from [−0.3, 1]), so the branch was mispredicted often; computing det and t for every ray, branch-free and
+      // two rays per pass, is faster (measured: +9% without the exit, +21%
+      // more unrolled).
+      const outside = (+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0));
+      const det = U + V + W;
+      // det = 0: the ray is parallel to the plane, or the triangle is degenerate
+      // (0 / 0 is NaN: see the top of this file).
+      const inv = det === 0 ? 0 / 0 : 1 / det;
+      const Sz = 1 / dkz;
+      const T = U * (Sz * Akz) + V * (Sz * Bkz) + W * (Sz * Ckz);
+      const t = T * inv;
+      const culled = cull === true && det < 0;
+      // (b − a) × (c − a) from the permuted coordinates: a cyclic permutation
+      // of the axes permutes the cross product's components, each formed from
+      // the same two products as validate.ts forms it, and the kx/ky swap
+      // negates them as well (fl(xy − zw) = −fl(zw − xy)), so n is the zero
+      // vector exactly when validate.ts's is.
+      const e1x = bx - ax,
+        e1y = by - ay,
+        e1z = bz - az;
+      const e2x = cx - ax,
+        e2y = cy - ay,
+        e2z = cz - az;
+      const nx = e1y * e2z - e1z * e2y,
+        ny = e1z * e2x - e1x * e2z,
+        nz = e1x * e2y - e1y * e2x;
+      const valid = +(nx !== 0) | +(ny !== 0) | +(nz !== 0);
+      // Sz = 0 exactly when d_kz is ±∞ (1/x of a finite double is never 0):
+      // the shear would then flatten an infinite d into a finite picture.
+      const hit = (outside ^ 1) & +!culled & +(t >= lo) & +(t <= hi) & valid & +(Sz !== 0);
+      out[m] = ((sel[1] = t + 0), sel[hit]);
+      hits += hit;
+    }
   }
   return hits;
 };
