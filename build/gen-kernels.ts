@@ -19,6 +19,10 @@
 // not emitted. `f64(x)` evaluates x in double in both (no rounding inside)
 // and, in float32, rounds the result once (a shader's fallback to double).
 //
+// Two directives, comments before a loop: `// unroll N` (N rays per pass,
+// see Emitter.unrolled) and `// split steps` (the loop written twice, as it
+// is for a trace and without its `if (s !== undefined)` steps for the batch).
+//
 // Which functions are kernels: `export const name: SphereKernel = function
 // name(rays, …) { … };` — exported, typed by the registry, first parameter
 // `rays`. The float32 module holds only the kernels (named with a `32`
