@@ -349,6 +349,293 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number): void
   RT[1] = E;
 }
 
+/**
+ * Tier 2b (refineNear): the root nearest the origin, stable's C/q, when tiers
+ * 1 and 2 leave it undecided. A ray leaving the surface — a shadow ray from a
+ * hit point, tMin 0 — has that root within rounding of 0: |C| is a few ulps of
+ * R², and tier 2's residual |f + t̂d|² − R², good to ~u²·R², bounds t* only to
+ * ~12u|t*| (too wide at 4 ulps; nor does it tell t* = 0 from t* ≠ 0), so those
+ * rays went to BigInt. Here P(t) = C + 2h·t + A·t² (h = d·f) with C formed
+ * exactly: f = fh + fl (TwoSum), fhᵢ², 2fhᵢflᵢ and R² by TwoProduct; the four
+ * of size R² summed by TwoSum without error, the eleven of size u·R² (those
+ * sums' errors, the squares' lo parts, 2fh·fl's hi parts) by a TwoSum cascade
+ * whose errors, and the six terms of size u²R², are summed in double
+ * (Ogita, Rump and Oishi 2005, "Accurate sum and dot product", Sum2): |C −
+ * (Ĉ + Ĉr)| ≤ γ(17)·(Σ|errors| + Σ|small terms|) + u·Σflᵢ², some u³·R², far
+ * below u·|C| however near the surface the origin is (|C| ≥ u²·R²-ish: the
+ * exact C of doubles is a multiple of their squared spacing, or 0). h the same
+ * way to ~u²·Σ|dᵢfᵢ|. From t₀ = Ĉ/q one Newton step; with σ·P′(t₀) > 0
+ * certain (t₀ on its root's side of the midpoint), P(t₀) = A·x·(t₀ − t₂) and
+ * |t₀ − t₂| ≥ |P′(t₀)|/(2A) give |x| ≤ X = 2|P(t₀)|/|P′(t₀)| for x = t₀ − t*,
+ * and the step lands within A·X²/|P′| of t*, plus P's and P′'s evaluation
+ * errors over |P′| and the step's roundings (as in tier 2). E is then about
+ * half an ulp of t plus u²|t|: it certifies t at maxUlps 1, and a miss
+ * (t + E < tMin, here both roots < 0 ≤ tMin: a certain C > 0 and h > 0) or a
+ * hit just after 0. An origin exactly on the surface (C = 0, t* = 0 a root)
+ * is never certified here (E > 0 = |t|, and t* = tMin = 0 is exact's
+ * business): exact decides, as it must (a root at tMin is a hit).
+ */
+/** C's and h's TwoSum cascades: the summed errors and small terms, 16 additions (17 with the bound's own): γ(17). */
+const NEAR_SUM = gamma(17);
+/** P's lo part: five addends in four additions, γ(4); A·t₀² from Â (γ(3)) in two products: γ(6). */
+const NEAR_LO = gamma(4),
+  NEAR_AT2 = gamma(6);
+/** P′/2 = fl(ĥ + fl(ĥr + fl(Â·t₀))): two additions, γ(2) of ĥ's parts; Â's γ(3), the product and the additions for Â·t₀: γ(5). */
+const NEAR_DH = gamma(2),
+  NEAR_DAT = gamma(5);
+/**
+ * Underflow slack for this tier: in the subnormal range additions are exact
+ * and a product errs by at most 2⁻¹⁰⁷⁵ absolute; the tier's ~200 products
+ * (TwoProducts' partial products included) stay below 512, and their errors
+ * enter each bound unamplified or through |t₀| (counted: eh·|t₀|).
+ */
+const UNDERFLOW_NEAR = 512 * 2 ** -1074;
+
+/**
+ * Tier 2b: one Newton step on P(t) = C + 2h·t + A·t² towards the root on
+ * side σ = RIN[1] from t₀ = Ĉ/q (q = RIN[2], stable's q: only the start, E
+ * does not depend on it). Writes t and its bound E to RT, t NaN when it
+ * cannot bound it.
+ */
+function refineNear(x: Float64Array, i: number, prim: Float64Array, j: number): void {
+  const ox = x[i],
+    oy = x[i + 1],
+    oz = x[i + 2],
+    dx = x[i + 3],
+    dy = x[i + 4],
+    dz = x[i + 5];
+  const cx = prim[j],
+    cy = prim[j + 1],
+    cz = prim[j + 2],
+    r = prim[j + 3];
+  const side = RIN[1],
+    q = RIN[2];
+  RT[0] = NaN;
+  // f = e − c exactly, fh + fl (TwoSum).
+  const fhx = ox - cx,
+    fhy = oy - cy,
+    fhz = oz - cz;
+  let w = fhx - ox;
+  const flx = ox - (fhx - w) + (-cx - w);
+  w = fhy - oy;
+  const fly = oy - (fhy - w) + (-cy - w);
+  w = fhz - oz;
+  const flz = oz - (fhz - w) + (-cz - w);
+  // Halves (Veltkamp) of fh, fl, d and R: their products are exact.
+  let z = SPLIT * fhx;
+  const fxh = z - (z - fhx),
+    fxl = fhx - fxh;
+  z = SPLIT * fhy;
+  const fyh = z - (z - fhy),
+    fyl = fhy - fyh;
+  z = SPLIT * fhz;
+  const fzh = z - (z - fhz),
+    fzl = fhz - fzh;
+  z = SPLIT * flx;
+  const gxh = z - (z - flx),
+    gxl = flx - gxh;
+  z = SPLIT * fly;
+  const gyh = z - (z - fly),
+    gyl = fly - gyh;
+  z = SPLIT * flz;
+  const gzh = z - (z - flz),
+    gzl = flz - gzh;
+  z = SPLIT * dx;
+  const dxh = z - (z - dx),
+    dxl = dx - dxh;
+  z = SPLIT * dy;
+  const dyh = z - (z - dy),
+    dyl = dy - dyh;
+  z = SPLIT * dz;
+  const dzh = z - (z - dz),
+    dzl = dz - dzh;
+  z = SPLIT * r;
+  const rh = z - (z - r),
+    rl = r - rh;
+  // Size R²: fhᵢ² and R² (TwoProduct hi parts), summed exactly: acc + e1 + e2 + e3.
+  const Sx = fhx * fhx,
+    sx = fxl * fxl - (Sx - fxh * fxh - 2 * fxh * fxl);
+  const Sy = fhy * fhy,
+    sy = fyl * fyl - (Sy - fyh * fyh - 2 * fyh * fyl);
+  const Sz = fhz * fhz,
+    sz = fzl * fzl - (Sz - fzh * fzh - 2 * fzh * fzl);
+  const rr = r * r,
+    rrl = rl * rl - (rr - rh * rh - 2 * rh * rl);
+  let acc = Sx + Sy;
+  w = acc - Sx;
+  const e1 = Sx - (acc - w) + (Sy - w);
+  let b = acc;
+  acc = b + Sz;
+  w = acc - b;
+  const e2 = b - (acc - w) + (Sz - w);
+  b = acc;
+  acc = b - rr;
+  w = acc - b;
+  const e3 = b - (acc - w) + (-rr - w);
+  // 2fhᵢ·flᵢ = Pᵢ + pᵢ exactly (TwoProduct).
+  const Px = fhx * flx,
+    px = fxl * gxl - (Px - fxh * gxh - fxl * gxh - fxh * gxl);
+  const Py = fhy * fly,
+    py = fyl * gyl - (Py - fyh * gyh - fyl * gyh - fyh * gyl);
+  const Pz = fhz * flz,
+    pz = fzl * gzl - (Pz - fzh * gzh - fzl * gzh - fzh * gzl);
+  // Size u·R²: the cascade; its errors go to lo (in double), with their magnitudes.
+  let lo = 0,
+    mag = 0,
+    err: number;
+  b = acc;
+  acc = b + e1;
+  w = acc - b;
+  err = b - (acc - w) + (e1 - w);
+  lo += err;
+  mag += Math.abs(err);
+  b = acc;
+  acc = b + e2;
+  w = acc - b;
+  err = b - (acc - w) + (e2 - w);
+  lo += err;
+  mag += Math.abs(err);
+  b = acc;
+  acc = b + e3;
+  w = acc - b;
+  err = b - (acc - w) + (e3 - w);
+  lo += err;
+  mag += Math.abs(err);
+  b = acc;
+  acc = b + sx;
+  w = acc - b;
+  err = b - (acc - w) + (sx - w);
+  lo += err;
+  mag += Math.abs(err);
+  b = acc;
+  acc = b + sy;
+  w = acc - b;
+  err = b - (acc - w) + (sy - w);
+  lo += err;
+  mag += Math.abs(err);
+  b = acc;
+  acc = b + sz;
+  w = acc - b;
+  err = b - (acc - w) + (sz - w);
+  lo += err;
+  mag += Math.abs(err);
+  b = acc;
+  acc = b - rrl;
+  w = acc - b;
+  err = b - (acc - w) + (-rrl - w);
+  lo += err;
+  mag += Math.abs(err);
+  let tw = 2 * Px;
+  b = acc;
+  acc = b + tw;
+  w = acc - b;
+  err = b - (acc - w) + (tw - w);
+  lo += err;
+  mag += Math.abs(err);
+  tw = 2 * Py;
+  b = acc;
+  acc = b + tw;
+  w = acc - b;
+  err = b - (acc - w) + (tw - w);
+  lo += err;
+  mag += Math.abs(err);
+  tw = 2 * Pz;
+  b = acc;
+  acc = b + tw;
+  w = acc - b;
+  err = b - (acc - w) + (tw - w);
+  lo += err;
+  mag += Math.abs(err);
+  // Size u²·R²: 2pᵢ exact, flᵢ² rounded (u·flᵢ² each, counted).
+  const qx = flx * flx,
+    qy = fly * fly,
+    qz = flz * flz;
+  lo += 2 * px + 2 * py + 2 * pz + qx + qy + qz;
+  mag += 2 * (Math.abs(px) + Math.abs(py) + Math.abs(pz)) + qx + qy + qz;
+  // C = Cs + Cr (+ eC): the cascade renormalised (TwoSum), |Cr| ≤ u|Cs|.
+  const Cs = acc + lo;
+  w = Cs - acc;
+  const Cr = acc - (Cs - w) + (lo - w);
+  const eC = (NEAR_SUM * mag + u * (qx + qy + qz)) * BOUND_UP + UNDERFLOW_NEAR;
+  // h = d·f: dᵢ·fhᵢ by TwoProduct, dᵢ·flᵢ in double (u·|dᵢflᵢ| each); the three hi parts by TwoSum.
+  const Hx = dx * fhx,
+    hx = dxl * fxl - (Hx - dxh * fxh - dxl * fxh - dxh * fxl);
+  const Hy = dy * fhy,
+    hy = dyl * fyl - (Hy - dyh * fyh - dyl * fyh - dyh * fyl);
+  const Hz = dz * fhz,
+    hz = dzl * fzl - (Hz - dzh * fzh - dzl * fzh - dzh * fzl);
+  const Gx = dx * flx,
+    Gy = dy * fly,
+    Gz = dz * flz;
+  let ha = Hx + Hy;
+  w = ha - Hx;
+  const h1 = Hx - (ha - w) + (Hy - w);
+  b = ha;
+  ha = b + Hz;
+  w = ha - b;
+  const h2 = b - (ha - w) + (Hz - w);
+  const hlo = h1 + h2 + hx + hy + hz + Gx + Gy + Gz;
+  const G = Math.abs(Gx) + Math.abs(Gy) + Math.abs(Gz);
+  const hmag = Math.abs(h1) + Math.abs(h2) + Math.abs(hx) + Math.abs(hy) + Math.abs(hz) + G;
+  const hs = ha + hlo;
+  w = hs - ha;
+  const hr = ha - (hs - w) + (hlo - w);
+  const eh = (NEAR_SUM * hmag + u * G) * BOUND_UP + UNDERFLOW_NEAR;
+  // The start, C/q with C to full precision; tame, so that no product below overflows.
+  const t0 = Cs / q + 0;
+  if (!(Math.abs(t0) < TAME_HI)) return;
+  const A = dx * dx + dy * dy + dz * dz;
+  // P(t₀) = C + 2h·t₀ + A·t₀²: 2hs·t₀ = 2(m + ml) exactly (TwoProduct), the rest in double.
+  z = SPLIT * t0;
+  const th = z - (z - t0),
+    tl = t0 - th;
+  z = SPLIT * hs;
+  const hsh = z - (z - hs),
+    hsl = hs - hsh;
+  const m = hs * t0,
+    ml = hsl * tl - (m - hsh * th - hsl * th - hsh * tl);
+  const m2 = 2 * m;
+  const s = Cs + m2;
+  w = s - Cs;
+  const es = Cs - (s - w) + (m2 - w);
+  const hrt = 2 * (hr * t0);
+  const at0 = A * t0;
+  const at2 = at0 * t0;
+  const P = s + (es + Cr + 2 * ml + hrt + at2);
+  // |P − P̂|: C's and h's (through 2|t₀|) errors, 2hr·t₀'s product, A·t₀²'s γ(6), the lo sum's γ(4), the last sum's u.
+  const at = Math.abs(t0);
+  const errP =
+    (eC +
+      2 * at * eh +
+      u * Math.abs(hrt) +
+      NEAR_AT2 * at2 +
+      NEAR_LO * (Math.abs(es) + Math.abs(Cr) + 2 * Math.abs(ml) + Math.abs(hrt) + at2) +
+      u * Math.abs(P)) *
+      BOUND_UP +
+    UNDERFLOW_NEAR;
+  // P′ = 2(h + A·t₀).
+  const dP = 2 * (hs + (hr + at0));
+  const errDP =
+    2 * (eh + NEAR_DH * (Math.abs(hs) + Math.abs(hr)) + NEAR_DAT * Math.abs(at0)) * BOUND_UP + UNDERFLOW_NEAR;
+  // t₀ on its root's side of the midpoint, certainly (and |P′| known within a quarter).
+  if (!(side * dP > 4 * errDP)) return;
+  const adP = Math.abs(dP);
+  const xb = ((2 * (Math.abs(P) + errP)) / (adP - errDP)) * BOUND_UP;
+  // One step, δ = −P̂·(1/P̂′), and t = fl(t₀ + δ) with its rounding exactly (TwoSum).
+  const inv = 1 / dP;
+  const delta = -P * inv;
+  const t = t0 + delta;
+  w = t - t0;
+  const tErr = t0 - (t - w) + (delta - w);
+  const ainvLo = Math.abs(inv) * (1 + 2 * (errDP / adP) + 2 * u);
+  const E =
+    ((A * A_UP * xb * xb + errP + Math.abs(delta) * errDP) * ainvLo + STEP_ROUND * Math.abs(delta)) * BOUND_UP +
+    Math.abs(tErr) * ONE_UP +
+    UNDERFLOW_NEAR;
+  RT[0] = t + 0;
+  RT[1] = E;
+}
+
 // Which tier decided, as the kernel records it per root.
 const TIER_DOUBLE = 0,
   TIER_DD = 1;
@@ -532,6 +819,18 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
           RIN[0] = start;
           RIN[1] = side;
           refine(rays, i, spheres, j);
+          a = RT[0];
+          e = RT[1];
+          tier = TIER_DD;
+        }
+        // The root nearest the origin (stable's C/q) when neither tier decided it: tier 2b.
+        if (
+          side > 0 === h >= 0 &&
+          !(a - e > tMax || a + e < tMin || (a - e > tMin && a + e < tMax && e <= accept * (Math.abs(a) - e)))
+        ) {
+          RIN[1] = side;
+          RIN[2] = q;
+          refineNear(rays, i, spheres, j);
           a = RT[0];
           e = RT[1];
           tier = TIER_DD;
