@@ -28,9 +28,14 @@
 //    exact up to A·x²/|P′| (x bounded from P′ and the gap's bracket) plus P's
 //    and P′'s evaluation errors over |P′|; the step's own rounding is known
 //    exactly (TwoSum). Only the root that decides the verdict is refined.
-// 3. exact (exact.ts) when neither certifies: tangents, grazes tighter than
-//    the bounds, roots at tMin or tMax, and inputs beyond 10^±100 (or with
-//    d·d outside the double range), where the relative bounds stop holding.
+// 2b. the root nearest the origin (stable's C/q), when tiers 1 and 2 leave it
+//    undecided: rays leaving the surface, whose root lies within rounding of
+//    0 (the eye's shadow rays, tMin 0). C formed exactly, one Newton step on
+//    C + 2ht + At² (refineNear below): E about half an ulp of t.
+// 3. exact (exact.ts) when none certifies: tangents, grazes tighter than
+//    the bounds, roots at tMin or tMax (an origin exactly on the surface with
+//    tMin 0), and inputs beyond 10^±100 (or with d·d outside the double
+//    range), where the relative bounds stop holding.
 //
 // Acceptance (ACCEPT below): with |t − t*| ≤ E and E ≤ m·u·(|t| − E), the
 // correctly rounded root is within m ulps of t: every gap between adjacent
@@ -39,7 +44,7 @@
 // least m·u·(|t| − E) on either side, which E does not exceed; and rounding
 // is monotonic, so the rounded root lies between the rounded ends.
 //
-// Stated bound (tests/math/robust-certificates.test.ts, fuzz-spheres): the
+// Stated bound (tests/math/robust-certificates.test.ts, robust-near, fuzz-spheres): the
 // verdict is exact's on every input; a hit's t is within tBound of the exact
 // root, and tBound ≤ maxUlps ulps of t.
 
@@ -634,6 +639,27 @@ function refineNear(x: Float64Array, i: number, prim: Float64Array, j: number): 
     UNDERFLOW_NEAR;
   RT[0] = t + 0;
   RT[1] = E;
+}
+
+/**
+ * Tier 2b alone, for tests of its certificate: the root on side σ of ray
+ * x[i..] and sphere p[j..] from the start Ĉ/q, into out as [t, E] (t NaN when
+ * it cannot bound it). Any finite q ≠ 0 is a valid start.
+ */
+export function sphereNearRoot(
+  x: Float64Array,
+  i: number,
+  p: Float64Array,
+  j: number,
+  side: 1 | -1,
+  q: number,
+  out: Float64Array,
+): void {
+  RIN[1] = side;
+  RIN[2] = q;
+  refineNear(x, i, p, j);
+  out[0] = RT[0];
+  out[1] = RT[1];
 }
 
 // Which tier decided, as the kernel records it per root.

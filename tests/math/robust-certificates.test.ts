@@ -196,7 +196,7 @@ describe('the acceptance rule at its threshold', () => {
     },
   );
 
-  test('sphere tier 2 (double-double): kept just above m*, refused just below (exact decides)', () => {
+  test('sphere tier 2 (double-double): kept just above m*, refused just below (tier 2b or exact decides)', () => {
     // Tier 2's bound exceeds one ulp only where its bracket on the root is wide: huge spheres
     // seen from just outside and grazing rays.
     const r = createSphereTrace();
@@ -214,7 +214,15 @@ describe('the acceptance rule at its threshold', () => {
         expect(r.decidedBy).toBe('double-double');
         expect([r.t, r.tBound]).toEqual([t, tBound]);
         traceSphere(rs, sp, { method: 'robust', maxUlps: ms * (1 - JUST), tMin: f.tMin }, r);
-        expect(r.decidedBy, `${f.id} ${k}: m* = ${ms}`).toBe('exact');
+        // Refused: the next tier decides — tier 2b (the root nearest the origin, also
+        // 'double-double', with its own t and bound, within the tighter maxUlps) or exact.
+        expect([r.t, r.tBound], `${f.id} ${k}: m* = ${ms}`).not.toEqual([t, tBound]);
+        // (read afresh: the narrowing above predates this trace)
+        const by: string | undefined = r.decidedBy;
+        if (by !== 'exact') {
+          expect(by).toBe('double-double');
+          expect(r.tBoundUlps).toBeLessThanOrEqual(ms * (1 - JUST));
+        }
         expect(r.hit).toBe(true);
         tested++;
       }
