@@ -94,12 +94,20 @@ function check(
 describe('tier 2b decides the rays that leave the surface, as exact would', () => {
   test.each([
     ['the default scene (c = 0: f = e exactly)', [0, 0, 0]],
-    ['the sphere off the origin (f = e − c rounds)', [0.3, -1.7, 2.9]],
+    ['the sphere off the origin (f = e − c rounds)', [0.3, -0.2, -0.1]],
   ] as const)(
     "the eye's raw shadow rays, %s: exact's verdicts, certified bounds, none left to exact",
     (_, c) => {
       const { rays, sp, n } = rawShadowRays([...c]);
       expect(n).toBeGreaterThan(5000);
+      // off the origin (c small against R, so e and c differ in sign along each axis for many
+      // rays), e − c rounds along every axis on a good share of the rays: C's fl terms matter
+      if (c[0] !== 0)
+        for (let a = 0; a < 3; a++) {
+          let rounds = 0;
+          for (let k = 0; k < n; k++) if (rays[6 * k + a] - sp[a] + sp[a] !== rays[6 * k + a]) rounds++;
+          expect(rounds, `axis ${a}`).toBeGreaterThan(n / 20);
+        }
       const r = createSphereTrace(),
         x = createSphereTrace();
       for (const maxUlps of [1, 4, 64]) {
@@ -184,7 +192,7 @@ describe('origins exactly on the surface (C = 0): t = 0 is a root, exact decides
 // (beyond E) and the tier decides; tMin = t (within E) and it must refuse, and
 // exact decide (tiers 1 and 2, whose bounds are wider, cannot).
 describe("tier 2b's decision at its threshold", () => {
-  const { rays, sp, n } = rawShadowRays([0.3, -1.7, 2.9]);
+  const { rays, sp, n } = rawShadowRays([0.3, -0.2, -0.1]);
   const F = new Float64Array(1),
     I = new BigInt64Array(F.buffer);
   /** The double next to |x| towards 0, with x's sign (x ≠ 0 finite). */
@@ -339,7 +347,7 @@ describe("tier 2b's bound, restated", () => {
   }
   test.each([
     ['c = 0', [0, 0, 0]],
-    ['c off the origin', [0.3, -1.7, 2.9]],
+    ['c off the origin', [0.3, -0.2, -0.1]],
   ] as const)("the eye's raw shadow rays, %s: tier 2b's t and E as stated", (_, c) => {
     const { rays, sp, n } = rawShadowRays([...c]);
     const out = new Float64Array(2);
@@ -360,6 +368,15 @@ describe("tier 2b's bound, restated", () => {
       expect(Math.abs(out[1] - E), `ray ${k}`).toBeLessThanOrEqual(1e-12 * E);
       // E is half an ulp of t and a hair: maxUlps 1 certifies it
       expect(E).toBeLessThan(u * Math.abs(t) * 1.01);
+      // Any start is valid (E bounds the step from it); from a poor one (q off by 2⁻³ to 2⁻²⁰),
+      // Newton's remainder A·X²/|P′| is what E is made of beside the roundings.
+      for (const rel of [2 ** -3, -(2 ** -3), 2 ** -20]) {
+        sphereNearRoot(rays, i, sp, 0, side, q * (1 + rel), out);
+        const [t2, E2] = E2b(rays, i, sp, side, q * (1 + rel));
+        expect(out[0], `ray ${k}`).toBe(t2);
+        expect(Math.abs(out[1] - E2), `ray ${k} start ${rel}`).toBeLessThanOrEqual(1e-12 * E2);
+        if (t2 === t2) expect(sphereRootWithin(rays, i, sp, 0, side, t2, E2), `ray ${k} start ${rel}`).toBe(true);
+      }
       tested++;
     }
     expect(tested).toBeGreaterThan(500);
