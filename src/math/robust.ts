@@ -179,8 +179,8 @@ const GAP_DD = gamma(10);
 
 /** Tier 2's inputs: [t0, σ, –, A, 1/A, gLo, gHi] (module scratch, nothing allocated per ray). */
 const RIN = new Float64Array(8);
-/** A root's result: [t, E], t NaN when it could not be bounded. */
-const RT = new Float64Array(2);
+/** A root's result: [t, E], t NaN when it could not be bounded (tier 2b adds P̂, its bound, P̂′, its bound, for tests). */
+const RT = new Float64Array(6);
 
 /**
  * w's lo parts in tier 2: fl + pl + the TwoSum error, three numbers of at most
@@ -385,9 +385,9 @@ const NEAR_SUM = gamma(17);
 /** P's lo part: five addends in four additions, γ(4); A·t₀² from Â (γ(3)) in two products: γ(6). */
 const NEAR_LO = gamma(4),
   NEAR_AT2 = gamma(6);
-/** P′/2 = fl(ĥ + fl(ĥr + fl(Â·t₀))): two additions, γ(2) of ĥ's parts; Â's γ(3), the product and the additions for Â·t₀: γ(5). */
+/** P′/2 = fl(ĥ + fl(ĥr + fl(Â·t₀))): two additions, γ(2) of ĥ's parts; Â's γ(3), the product and the two additions for Â·t₀: γ(6). */
 const NEAR_DH = gamma(2),
-  NEAR_DAT = gamma(5);
+  NEAR_DAT = gamma(6);
 /**
  * Underflow slack for this tier: in the subnormal range additions are exact
  * and a product errs by at most 2⁻¹⁰⁷⁵ absolute; the tier's ~200 products
@@ -622,6 +622,10 @@ function refineNear(x: Float64Array, i: number, prim: Float64Array, j: number): 
   const dP = 2 * (hs + (hr + at0));
   const errDP =
     2 * (eh + NEAR_DH * (Math.abs(hs) + Math.abs(hr)) + NEAR_DAT * Math.abs(at0)) * BOUND_UP + UNDERFLOW_NEAR;
+  RT[2] = P;
+  RT[3] = errP;
+  RT[4] = dP;
+  RT[5] = errDP;
   // t₀ on its root's side of the midpoint, certainly (and |P′| known within a quarter).
   if (!(side * dP > 4 * errDP)) return;
   const adP = Math.abs(dP);
@@ -643,8 +647,9 @@ function refineNear(x: Float64Array, i: number, prim: Float64Array, j: number): 
 
 /**
  * Tier 2b alone, for tests of its certificate: the root on side σ of ray
- * x[i..] and sphere p[j..] from the start Ĉ/q, into out as [t, E] (t NaN when
- * it cannot bound it). Any finite q ≠ 0 is a valid start.
+ * x[i..] and sphere p[j..] (a line that meets it: real roots) from the start
+ * Ĉ/q, into out (6 numbers) as [t, E, P̂(t₀), its bound, P̂′(t₀), its bound]
+ * (t NaN when it cannot bound it). Any finite q ≠ 0 is a valid start.
  */
 export function sphereNearRoot(
   x: Float64Array,
@@ -657,9 +662,9 @@ export function sphereNearRoot(
 ): void {
   RIN[1] = side;
   RIN[2] = q;
+  RT.fill(NaN);
   refineNear(x, i, p, j);
-  out[0] = RT[0];
-  out[1] = RT[1];
+  for (let k = 0; k < 6; k++) out[k] = RT[k];
 }
 
 // Which tier decided, as the kernel records it per root.

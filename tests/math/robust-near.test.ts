@@ -15,6 +15,7 @@
 //   certified by tier 2b, just inside it refused (exact decides);
 // - its bound E restated from robust.ts's comments, term by term.
 import { describe, expect, test } from 'vitest';
+import { makeScene } from '../../src/bench/scene';
 import { createSphereTrace, traceSphere, ulpDistance, type SphereTrace } from '../../src/math';
 import { sphereRootWithin } from '../../src/math/exact';
 import { sphereNearRoot } from '../../src/math/robust';
@@ -168,7 +169,7 @@ describe('origins exactly on the surface (C = 0): t = 0 is a root, exact decides
     if (hit) expect([r.t, x.t]).toEqual([t, t]);
     // tier 2b cannot tell C = 0 from a C of either sign within its bound: exact decides
     if (tMin === 0) expect(r.decidedBy).toBe('exact');
-    const out = new Float64Array(2);
+    const out = new Float64Array(6);
     const rays = new Float64Array([e.x, e.y, e.z, d.x, d.y, d.z]);
     const sp = new Float64Array([c.x, c.y, c.z, 5]);
     const h = d.x * 3 + d.y * 4;
@@ -206,7 +207,7 @@ describe("tier 2b's decision at its threshold", () => {
     const i = 6 * k;
     const h =
       (rays[i] - sp[0]) * rays[i + 3] + (rays[i + 1] - sp[1]) * rays[i + 4] + (rays[i + 2] - sp[2]) * rays[i + 5];
-    const out = new Float64Array(2);
+    const out = new Float64Array(6);
     sphereNearRoot(rays, i, sp, 0, h >= 0 ? 1 : -1, -2 * h, out);
     return [out[0], out[1]] as const;
   };
@@ -332,8 +333,8 @@ describe("tier 2b's bound, restated", () => {
         up +
       under;
     const dP = 2 * (hs + (hr + at0));
-    const errDP = 2 * (eh + gamma(2) * (Math.abs(hs) + Math.abs(hr)) + gamma(5) * Math.abs(at0)) * up + under;
-    if (!(side * dP > 4 * errDP)) return [NaN, NaN];
+    const errDP = 2 * (eh + gamma(2) * (Math.abs(hs) + Math.abs(hr)) + gamma(6) * Math.abs(at0)) * up + under;
+    if (!(side * dP > 4 * errDP)) return [NaN, NaN, P, errP, dP, errDP];
     const X = ((2 * (Math.abs(P) + errP)) / (Math.abs(dP) - errDP)) * up;
     const inv = 1 / dP,
       delta = -P * inv;
@@ -343,14 +344,20 @@ describe("tier 2b's bound, restated", () => {
       ((A * (1 + gamma(3)) * X * X + errP + Math.abs(delta) * errDP) * ainv + gamma(2) * Math.abs(delta)) * up +
       Math.abs(tErr) * (1 + gamma(1)) +
       under;
-    return [t, E];
+    return [t, E, P, errP, dP, errDP];
   }
+  /** tier 2b's six numbers as restated against the kernel's, each within 1e-12 (relative). */
+  const same = (got: Float64Array, want: number[], msg: string) => {
+    for (let k = 0; k < 6; k++)
+      if (want[k] !== want[k]) expect(got[k], `${msg} [${k}]`).toBeNaN();
+      else expect(Math.abs(got[k] - want[k]), `${msg} [${k}]`).toBeLessThanOrEqual(1e-12 * Math.abs(want[k]));
+  };
   test.each([
     ['c = 0', [0, 0, 0]],
     ['c off the origin', [0.3, -0.2, -0.1]],
   ] as const)("the eye's raw shadow rays, %s: tier 2b's t and E as stated", (_, c) => {
     const { rays, sp, n } = rawShadowRays([...c]);
-    const out = new Float64Array(2);
+    const out = new Float64Array(6);
     let tested = 0;
     for (let k = 0; k < n; k += 7) {
       const i = 6 * k;
@@ -359,6 +366,7 @@ describe("tier 2b's bound, restated", () => {
       const side = h >= 0 ? 1 : -1,
         q = -2 * h;
       sphereNearRoot(rays, i, sp, 0, side, q, out);
+      same(out, E2b(rays, i, sp, side, q), `ray ${k}`);
       const [t, E] = E2b(rays, i, sp, side, q);
       if (t !== t) {
         expect(out[0]).toBeNaN();
@@ -380,5 +388,33 @@ describe("tier 2b's bound, restated", () => {
       tested++;
     }
     expect(tested).toBeGreaterThan(500);
+  });
+  test("the benchmark's scene (roots far from the origin, every term of P's and P′'s bounds in play): as stated, and sound where it bounds t", () => {
+    const sc = makeScene(3000);
+    const out = new Float64Array(6);
+    let tested = 0,
+      bounded = 0;
+    for (let k = 0; k < sc.n; k++) {
+      const i = 6 * k,
+        j = 4 * k;
+      const rays = sc.sphereRays,
+        sp = sc.spheres;
+      const rs = ray(at(rays, i), at(rays, i + 3));
+      // lines that meet the sphere (real roots), as tier 2b is called
+      if (!traceSphere(rs, sphere(at(sp, j), sp[j + 3]), { method: 'exact', tMin: -Infinity }).hit) continue;
+      const f = [rays[i] - sp[j], rays[i + 1] - sp[j + 1], rays[i + 2] - sp[j + 2]];
+      const h = f[0] * rays[i + 3] + f[1] * rays[i + 4] + f[2] * rays[i + 5];
+      const side = h >= 0 ? 1 : -1;
+      const spk = sp.subarray(j, j + 4);
+      sphereNearRoot(rays, i, spk, 0, side, -2 * h, out);
+      same(out, E2b(rays, i, spk, side, -2 * h), `case ${k}`);
+      if (out[0] === out[0]) {
+        expect(sphereRootWithin(rays, i, spk, 0, side, out[0], out[1]), `case ${k}`).toBe(true);
+        bounded++;
+      }
+      tested++;
+    }
+    expect(tested).toBeGreaterThan(500);
+    expect(bounded).toBeGreaterThan(tested / 2);
   });
 });
