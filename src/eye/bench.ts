@@ -1,6 +1,8 @@
 // npm run bench:eye: the eye's image timed per method × precision, shadows
-// off and on (the error-bounded offset), on the default scene (or a preset:
-// --scene=tri-inside, where the triangle fills the view; --large for 512 × 288).
+// off, from the raw hit point (tMin 0: rays whose root lies within rounding
+// of 0, which robust must decide) and with the error-bounded offset, on the
+// default scene (or a preset: --scene=tri-inside, where the triangle fills
+// the view; --large for 512 × 288).
 // Prints ms per image and rays per second (primary + shadow rays). Never a
 // test: the machine is shared, so each row also gives its time as a ratio to
 // stable + watertight float64 without shadows, timed in the same interleaved
@@ -46,7 +48,7 @@ interface Row {
 const rows: Row[] = [];
 const contestants: Contestant[] = [];
 for (const [sm, tm, p] of combos)
-  for (const shadows of ['off', 'offset'] as const) {
+  for (const shadows of ['off', 'raw', 'offset'] as const) {
     const label = `${sm} + ${tm}, ${p}, shadows ${shadows}`;
     if (only !== undefined && rows.length > 0 && !label.includes(only)) continue;
     const options: EyeOptions = { sphereMethod: sm, triangleMethod: tm, precision: p, shadows, ...size };
