@@ -1,0 +1,468 @@
+// Issue 10 (lecture-ready), item by item: what a lecturer and a student meet
+// on the served page, in embed and step mode, and in the example deck. Each
+// test names the item it holds; each was checked by planting the bug it
+// guards against (the commit messages say which).
+import { mkdirSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, inject, test } from 'vitest';
+import type { Browser, Frame, Page } from 'playwright-core';
+import { traceTriangle } from '../../src/math';
+import { launch, openPage, pageState, settle } from './browser';
+
+const base = inject('baseUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  mkdirSync('test-results', { recursive: true });
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+const ready = (p: Page | Frame) =>
+  p.waitForFunction(() => (window as unknown as { raylab?: { ready: boolean } }).raylab?.ready === true, null, {
+    timeout: 30_000,
+  });
+const value = (p: Page | Frame, panel: string, q: string) =>
+  p.getAttribute(`[data-panel="${panel}"] [data-quantity="${q}"]`, 'data-value');
+/** Clicks a preset or hard-case button even where it is hidden (embed mode hides the presets). */
+const pick = async (page: Page, attr: 'data-preset' | 'data-hard-case', id: string) => {
+  await page.evaluate(([a, v]) => (document.querySelector(`[${a}="${v}"]`) as HTMLButtonElement).click(), [attr, id]);
+  await settle(page);
+};
+/** The [data-panel] children of the side column that are shown. */
+const shownPanels = (page: Page) =>
+  page.$$eval('.side > [data-panel]', (els) =>
+    els.filter((e) => (e as HTMLElement).offsetParent !== null).map((e) => e.getAttribute('data-panel')!),
+  );
+
+describe('item 1: one viewport tall', () => {
+  test('wheeling the side column to its end scrolls the column, never the window (1280×720, normal and projector)', async () => {
+    for (const hash of ['', '#lecture=1']) {
+      const { page } = await openPage(browser, base + hash, 1280, 720);
+      const doc = await page.evaluate(() => ({
+        scroll: document.scrollingElement!.scrollHeight,
+        inner: innerHeight,
+      }));
+      expect(doc.scroll, `document height ${hash}`).toBeLessThanOrEqual(doc.inner);
+      const side = (await page.locator('.side').boundingBox())!;
+      await page.mouse.move(side.x + side.width / 2, side.y + side.height / 2);
+      for (let i = 0; i < 30; i++) await page.mouse.wheel(0, 1500);
+      await page.waitForTimeout(300);
+      const after = await page.evaluate(() => {
+        const s = document.querySelector('.side') as HTMLElement;
+        return { win: scrollY, col: s.scrollTop, end: s.scrollHeight - s.clientHeight };
+      });
+      expect(after.col, 'the column scrolled to its end').toBeGreaterThanOrEqual(after.end - 1);
+      expect(after.col).toBeGreaterThan(0);
+      expect(after.win, `the window did not scroll ${hash}`).toBe(0);
+      await page.close();
+    }
+  });
+});
+
+describe('item 3 and the eye panel: what embed and step mode show', () => {
+  test('embed shows the key strip only; step mode the current step’s panel only; the eye only with view=eye in embed', async () => {
+    const { page } = await openPage(browser, base + '#embed=1', 960, 540);
+    expect(await shownPanels(page)).toEqual(['strip']);
+    await page.goto(base + '#step=3');
+    await ready(page);
+    expect(await shownPanels(page)).toEqual(['sphere']);
+    await page.goto(base + '#step=9&view=eye');
+    await ready(page);
+    expect(await shownPanels(page)).toEqual(['triangle']);
+    await page.goto(base + '#step=6&embed=1');
+    await ready(page);
+    expect(await shownPanels(page)).toEqual(['sphere']);
+    await page.goto(base + '#embed=1&view=eye');
+    await ready(page);
+    expect(await shownPanels(page)).toEqual(['strip', 'eye']);
+    // every deck figure (embed, with or without step)
+    for (const hash of ['#view=sphere&step=6&embed=1', '#view=sphere&embed=1', '#view=triangle&embed=1']) {
+      await page.goto(base + hash);
+      await ready(page);
+      const shown = await shownPanels(page);
+      expect(shown, hash).not.toContain('cracks');
+      expect(shown, hash).not.toContain('eye');
+      expect(shown, hash).not.toContain('speed');
+    }
+    await page.close();
+  });
+});
+
+/** The deck served over http: its window's helpers. */
+const deckSlide = (page: Page) =>
+  page.evaluate(() => (window as unknown as { deck: { getIndices(): { h: number } } }).deck.getIndices().h);
+const figureStates = (page: Page) =>
+  page.evaluate(() => (window as unknown as { deckFigures: { states(): string[] } }).deckFigures.states());
+
+async function openDeck(hash = ''): Promise<{ page: Page; close(): Promise<void> }> {
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 }, reducedMotion: 'reduce' });
+  const page = await ctx.newPage();
+  await page.goto(base + 'deck.html' + hash);
+  await page.waitForFunction(() => (window as unknown as { deck?: { isReady(): boolean } }).deck?.isReady());
+  return { page, close: () => ctx.close() };
+}
+
+describe('items 4 and 6: the deck', () => {
+  test('item 4: after a click into a figure, Esc hands the arrow keys back to the deck', async () => {
+    const { page, close } = await openDeck();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => deckSlide(page)).toBe(1);
+    const frame = page.frames()[1];
+    await ready(frame);
+    const step = () =>
+      frame.evaluate(() => (window as unknown as { raylab: { state: { step: number } } }).raylab.state.step);
+    const before = await step();
+    const box = (await page.locator('section.present iframe').boundingBox())!;
+    await page.mouse.click(box.x + box.width * 0.8, box.y + box.height * 0.1);
+    await page.keyboard.press('ArrowRight');
+    await settle(page);
+    expect(await step()).toBe(before + 1);
+    expect(await deckSlide(page)).toBe(1);
+    await page.keyboard.press('Escape');
+    await settle(page);
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => deckSlide(page)).toBe(2);
+    expect(await step()).toBe(before + 1);
+    await close();
+  });
+
+  test('item 6: figures load one at a time and only near the current slide; far ones have no src', async () => {
+    const { page, close } = await openDeck();
+    // slide 0: its neighbour's figure (slide 1) alone loads; slides 2 and 3 are two and three away
+    await page.waitForFunction(
+      () => (window as unknown as { deckFigures: { states(): string[] } }).deckFigures.states()[0] === 'ready',
+      null,
+      { timeout: 30_000 },
+    );
+    expect(await figureStates(page)).toEqual(['ready', 'waiting', 'waiting']);
+    expect(await page.$$eval('.reveal iframe', (fs) => fs.map((f) => f.hasAttribute('src')))).toEqual([
+      true,
+      false,
+      false,
+    ]);
+    const t = await page.evaluate(
+      () => (window as unknown as { deckFigures: { times: { ready: number }[] } }).deckFigures.times[0].ready,
+    );
+    // Printed, not asserted (the machine is shared): the issue's target is 1.5 s on a quiet machine.
+    console.log(`deck: first figure ready ${t.toFixed(0)} ms after navigation`);
+    // slide 1: the figure of slide 2 loads next; slide 3's is still two slides away
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => deckSlide(page)).toBe(1);
+    await expect.poll(() => figureStates(page), { timeout: 30_000 }).toEqual(['ready', 'ready', 'waiting']);
+    expect(await page.$$eval('.reveal iframe', (fs) => fs[2].hasAttribute('src'))).toBe(false);
+    await close();
+  });
+});
+
+/** Every shown label of the 3D view and every shown handle, in page px. */
+async function labelsAndHandles(page: Page) {
+  return page.evaluate(() => {
+    const r = (window as unknown as { raylab: { handleScreen(k: string): { x: number; y: number } | null } }).raylab;
+    const view = document.querySelector('#view')!.getBoundingClientRect();
+    const labels = [...document.querySelectorAll<HTMLElement>('#view .label')]
+      .filter((l) => l.style.display !== 'none' && l.offsetParent !== null)
+      .map((l) => {
+        const b = l.getBoundingClientRect();
+        return { text: l.textContent ?? '', x: b.x, y: b.y, w: b.width, h: b.height };
+      });
+    const handles = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c']
+      .map((k) => ({ k, p: r.handleScreen(k) }))
+      .filter(
+        (h) =>
+          h.p !== null &&
+          Number.isFinite(h.p.x) &&
+          h.p.x > view.left &&
+          h.p.x < view.right &&
+          h.p.y > view.top &&
+          h.p.y < view.bottom,
+      )
+      .map((h) => ({ k: h.k, x: h.p!.x, y: h.p!.y }));
+    return { labels, handles };
+  });
+}
+
+/** Handles the view does not draw in this scene (view=sphere hides the triangle's, and the other way round). */
+function drawnHandles(view: string, handles: { k: string; x: number; y: number }[]) {
+  const tri = ['a', 'b', 'c'],
+    sph = ['center', 'radius'];
+  return handles.filter(
+    (h) => !(view === 'sphere' && tri.includes(h.k)) && !(view === 'triangle' && sph.includes(h.k)),
+  );
+}
+
+describe('item 5: labels never overlap', () => {
+  // The drawn handle's radius (src/scene/handles.ts, HANDLE_PX): no label may cover its disc.
+  const HANDLE_R = 9;
+  const SIZES: [number, number][] = [
+    [1280, 720],
+    [1920, 1080],
+    [960, 540],
+  ];
+  for (const [w, h] of SIZES)
+    test(`every preset, in normal, projector and embed mode, at ${w}×${h}: no two labels overlap, none covers a handle`, async () => {
+      const { page } = await openPage(browser, base, w, h);
+      const ids = await page.$$eval('[data-preset]', (els) => els.map((e) => e.getAttribute('data-preset')!));
+      expect(ids.length).toBeGreaterThanOrEqual(12);
+      let checked = 0;
+      for (const mode of ['', 'lecture=1', 'embed=1']) {
+        await page.goto(base + '#' + mode);
+        await ready(page);
+        for (const id of ids) {
+          await pick(page, 'data-preset', id);
+          await settle(page);
+          const s = await pageState(page);
+          const { labels, handles } = await labelsAndHandles(page);
+          const where = `${id} ${mode || 'normal'} ${w}×${h}`;
+          expect(labels.length, where).toBeGreaterThanOrEqual(3);
+          for (let i = 0; i < labels.length; i++)
+            for (let j = i + 1; j < labels.length; j++) {
+              const a = labels[i],
+                b = labels[j];
+              const ox = Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x);
+              const oy = Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y);
+              expect(ox > 0.5 && oy > 0.5, `${where}: “${a.text}” overlaps “${b.text}”`).toBe(false);
+            }
+          const view = (s as unknown as { view?: string }).view ?? 'both';
+          for (const l of labels)
+            for (const hd of drawnHandles(view, handles)) {
+              // the nearest point of the label's box to the handle's centre
+              const nx = Math.max(l.x, Math.min(hd.x, l.x + l.w)),
+                ny = Math.max(l.y, Math.min(hd.y, l.y + l.h));
+              expect(Math.hypot(nx - hd.x, ny - hd.y), `${where}: “${l.text}” covers handle ${hd.k}`).toBeGreaterThan(
+                HANDLE_R - 1,
+              );
+            }
+          checked++;
+        }
+        if (w === 1280) await page.screenshot({ path: `test-results/labels-${mode || 'normal'}-${w}x${h}.png` });
+      }
+      expect(checked).toBe(3 * ids.length);
+      await page.close();
+    });
+});
+
+describe('items 7–12: what the triangle panel says', () => {
+  test('item 7: ray in the plane and parallel ray, both M = 0, told apart in the banner, under the checks and in the slips', async () => {
+    const { page } = await openPage(browser, base);
+    const said = async () => ({
+      caseId: await page.getAttribute('[data-panel="triangle"] .case', 'data-case'),
+      banner: (await page.textContent('[data-panel="triangle"] .case'))!,
+      plane: await page.getAttribute('[data-panel="triangle"] .plane-note', 'data-plane'),
+      note: (await page.textContent('[data-panel="triangle"] .plane-note'))!,
+      slip: await page.getAttribute('[data-panel="slips"] .slip-here', 'data-plane'),
+      slipText: (await page.textContent('[data-panel="slips"] .slip-here'))!,
+      strip: (await page.textContent('.strip-triangle .strip-case'))!,
+      M: await value(page, 'triangle', 'M'),
+    });
+    await pick(page, 'data-preset', 'in-plane');
+    const inPlane = await said();
+    expect(inPlane.M).toBe('0');
+    expect(inPlane.caseId).toBe('in-plane');
+    expect(inPlane.banner).toMatch(/lies in the triangle’s plane/);
+    expect(inPlane.banner).not.toMatch(/never/);
+    expect(inPlane.strip).toBe(inPlane.banner);
+    expect(inPlane.plane).toBe('in-plane');
+    expect(inPlane.note).toMatch(/lies in the plane/);
+    expect(inPlane.slip).toBe('in-plane');
+    expect(inPlane.slipText).toMatch(/in the plane: every numerator is 0/);
+    await pick(page, 'data-preset', 'parallel');
+    const parallel = await said();
+    expect(parallel.M).toBe('0');
+    expect(parallel.caseId).toBe('parallel');
+    expect(parallel.banner).toMatch(/never meets the plane/);
+    expect(parallel.plane).toBe('parallel');
+    expect(parallel.note).toMatch(/beside the plane/);
+    expect(parallel.slip).toBe('parallel');
+    expect(parallel.slipText).toMatch(/beside the plane/);
+    // both checks not evaluated, neither a hit
+    for (const k of ['beta', 'gamma', 'sum'])
+      expect(await page.textContent(`[data-check="${k}"] .sr-only`)).toBe(' (not evaluated)');
+    expect(await value(page, 'triangle', 't')).toBe('NaN');
+    await page.close();
+  });
+
+  test('item 8: one inside test (≥, ≤) everywhere, tooltips included; edge and vertex hits named', async () => {
+    const { page } = await openPage(browser, base);
+    const texts = async () =>
+      page.evaluate(() => {
+        const out: string[] = [document.body.innerText];
+        for (const el of document.querySelectorAll('[title], [aria-label]'))
+          out.push(el.getAttribute('title') ?? '', el.getAttribute('aria-label') ?? '');
+        for (const a of document.querySelectorAll('annotation')) out.push(a.textContent ?? '');
+        return out.join('\n');
+      });
+    const STRICT =
+      /β\s*>\s*0|γ\s*>\s*0|β\s*\+\s*γ\s*<\s*1|\\beta\s*>\s*0|\\gamma\s*>\s*0|\\beta\s*\+\s*\\gamma\s*<\s*1/;
+    for (const id of ['tri-inside', 'edge', 'vertex', 'parallel']) {
+      await pick(page, 'data-preset', id);
+      const all = await texts();
+      expect(all, id).not.toMatch(STRICT);
+      expect(all, id).toMatch(/β ≥ 0, γ ≥ 0, β \+ γ ≤ 1/);
+    }
+    await pick(page, 'data-preset', 'edge');
+    expect(await page.getAttribute('[data-panel="triangle"] .case', 'data-case')).toBe('edge');
+    expect(await page.textContent('[data-panel="triangle"] .case')).toMatch(/^On edge b–c: β \+ γ = 1 — a hit/);
+    expect(await page.textContent('.strip-triangle .strip-case')).toMatch(/^On edge b–c/);
+    await pick(page, 'data-preset', 'vertex');
+    expect(await page.getAttribute('[data-panel="triangle"] .case', 'data-case')).toBe('vertex');
+    expect(await page.textContent('[data-panel="triangle"] .case')).toMatch(/^At vertex b: β = 1, γ = 0 — a hit/);
+    await pick(page, 'data-preset', 'tri-inside');
+    expect(await page.textContent('[data-panel="triangle"] .case')).toMatch(/^Inside: β ≥ 0, γ ≥ 0, β \+ γ ≤ 1/);
+    await page.close();
+  });
+
+  test('item 9: Cramer’s rows carry Cramer’s own numbers; the chosen method’s verdict is apart and labelled', async () => {
+    // Two ulps outside an edge: cramer hits, watertight (the default) misses — the two disagree.
+    const { page } = await openPage(browser, base);
+    await pick(page, 'data-hard-case', 'hc-near-edge');
+    await page.selectOption('#set-triangleMethod', 'watertight');
+    await page.selectOption('#set-precision', 'float64');
+    await settle(page);
+    const s = await pageState(page);
+    const ray = { origin: s.e, direction: s.d },
+      tri = { a: s.a, b: s.b, c: s.c };
+    const opts = { cullBackfaces: s.cullBackfaces, tMin: s.tMin ?? 0, tMax: s.tMax ?? Infinity };
+    const cr = traceTriangle(ray, tri, { ...opts, method: 'cramer' });
+    const wt = traceTriangle(ray, tri, { ...opts, method: 'watertight' });
+    expect(cr.hit).not.toBe(wt.hit);
+    expect(await value(page, 'triangle', 'cramer.beta')).toBe(String(cr.beta + 0));
+    expect(await value(page, 'triangle', 'cramer.gamma')).toBe(String(cr.gamma + 0));
+    expect(await value(page, 'triangle', 'cramer.tPlane')).toBe(String(cr.tPlane + 0));
+    expect(await value(page, 'triangle', 'beta')).toBe(String(wt.beta + 0));
+    expect(await value(page, 'triangle', 'gamma')).toBe(String(wt.gamma + 0));
+    expect(await page.textContent('[data-panel="triangle"] .cramer-title')).toMatch(
+      /Cramer’s rule, with its own numbers/,
+    );
+    expect(await page.textContent('[data-panel="triangle"] .method-title')).toBe(
+      'The verdict: watertight, float64 — the method chosen in the settings',
+    );
+    // the verdict's box holds the method's β, γ and the inside test; Cramer's rows are outside it
+    expect(await page.locator('.method-box [data-quantity="beta"]').count()).toBe(1);
+    expect(await page.locator('.method-box [data-quantity="cramer.beta"]').count()).toBe(0);
+    expect(await page.locator('.method-box .checks').count()).toBe(1);
+    await page.close();
+  });
+});
+
+describe('items 10–12: symbols, notation, a degenerate triangle', () => {
+  test('item 10: every symbol unambiguous — centre c vs vertex c by name and colour, the tip e + d, f defined, Shirley’s entries sans-serif with a legend, LaTeX names both c', async () => {
+    const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    await ctx.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(base).origin });
+    const page = await ctx.newPage();
+    await page.goto(base);
+    await ready(page);
+    // the 3D view's labels: no bare c or d
+    const labels = await page.$$eval('#view .label', (els) =>
+      els.filter((e) => (e as HTMLElement).style.display !== 'none').map((e) => e.textContent),
+    );
+    expect(labels).toEqual(expect.arrayContaining(['e', 'e + d', 'centre c', 'vertex c', 'a', 'b', 'R']));
+    expect(labels).not.toContain('c');
+    expect(labels).not.toContain('d');
+    const colour = (sel: string) => page.$eval(sel, (e) => getComputedStyle(e).color);
+    expect(await colour('#view .label.sphere')).not.toBe(await colour('#view .label.triangle'));
+    // the handle buttons and the value buttons: each name once, both c's named apart, in different colours
+    const handles = await page.$$eval('[data-handle]', (els) => els.map((e) => e.textContent!.trim()));
+    expect(new Set(handles).size).toBe(handles.length);
+    expect(handles).toEqual(expect.arrayContaining(['centre c', 'vertex c', 'tip e + d']));
+    const edits = await page.$$eval('[data-edit]', (els) => els.map((e) => e.textContent!.trim()));
+    expect(edits.filter((t) => /^c\b/.test(t))).toEqual([]);
+    const mark = (sel: string) => page.$eval(sel, (e) => getComputedStyle(e).borderLeftColor);
+    expect(await mark('[data-handle="center"]')).not.toBe(await mark('[data-handle="c"]'));
+    expect(await mark('[data-edit="center"]')).not.toBe(await mark('[data-edit="c"]'));
+    // f = e − c is defined on the page, with its numbers, before B uses it
+    const fRow = page.locator('[data-panel="sphere"] .row', { hasText: 'write' });
+    expect(await fRow.locator('[data-quantity="f.x"]').getAttribute('data-value')).toBe('-4');
+    const order = await page.evaluate(() => {
+      const rows = [...document.querySelectorAll('[data-panel="sphere"] .row')];
+      return {
+        f: rows.findIndex((r) => r.querySelector('[data-vector="f"]')),
+        B: rows.findIndex((r) => r.getAttribute('data-step') === 'B'),
+      };
+    });
+    expect(order.f).toBeGreaterThanOrEqual(0);
+    expect(order.f).toBeLessThan(order.B);
+    // Shirley's a..l: sans-serif letters in the matrix and formulas, a legend saying what they are
+    const entryFont = await page.$eval('.matrix .entry', (e) => getComputedStyle(e).fontFamily);
+    expect(entryFont).toMatch(/SansSerif|sans-serif/);
+    expect(await page.$eval('.matrix .entry', (e) => getComputedStyle(e).fontStyle)).toBe('normal');
+    expect(await page.locator('[data-panel="triangle"] [data-step="M"] .mathsf').count()).toBeGreaterThanOrEqual(9);
+    expect(await page.textContent('.legend-entries')).toMatch(/not the points a, b, c or the eye e/);
+    // Copy LaTeX names the centre and the vertex apart
+    await page.click('text=Copy LaTeX');
+    const tex = await page.evaluate(() => navigator.clipboard.readText());
+    expect(tex).toContain('c_{\\text{centre}} &= (0,\\ 0,\\ 0)');
+    expect(tex).toMatch(/c_\{\\text\{vertex\}\} &= \(/);
+    await ctx.close();
+  });
+
+  test('item 11: the system in brackets, not determinant bars; roots as (−B ± √Δ)/2A with t₀ the minus', async () => {
+    const { page } = await openPage(browser, base);
+    const bracket = await page.$eval('.matrix .m3', (m) => {
+      const b = getComputedStyle(m, '::before'),
+        a = getComputedStyle(m, '::after');
+      return {
+        before: [b.borderTopWidth, b.borderLeftWidth, b.borderBottomWidth, b.borderRightWidth],
+        after: [a.borderTopWidth, a.borderRightWidth, a.borderBottomWidth, a.borderLeftWidth],
+      };
+    });
+    // [ : the left side and the two serifs, open on the right (a bar | would have no serifs)
+    expect(bracket.before.slice(0, 3).every((w) => parseFloat(w) > 0)).toBe(true);
+    expect(parseFloat(bracket.before[3])).toBe(0);
+    expect(bracket.after.slice(0, 3).every((w) => parseFloat(w) > 0)).toBe(true);
+    expect(parseFloat(bracket.after[3])).toBe(0);
+    expect(await page.locator('.matrix .bmat').count()).toBe(3);
+    const roots = page.locator('[data-panel="sphere"] [data-step="roots"].row');
+    expect(await roots.locator('annotation').first().textContent()).toMatch(
+      /\\dfrac\{-B \\pm \\sqrt\{\\Delta\}\}\{2A\}/,
+    );
+    // "t₀ (−) = 1.66667, t₁ (+) = 2.71429", each t typeset (its annotation t_0, t_1)
+    const vals = roots.locator('.vals');
+    expect(await vals.locator('annotation').allTextContents()).toEqual(['t_0', 't_1']);
+    // t₀ = (23 − 5.5)/10.5 < t₁ = (23 + 5.5)/10.5: the minus gives the smaller root (A > 0)
+    expect(Number(await vals.locator('[data-quantity="t0"]').getAttribute('data-value'))).toBeCloseTo(17.5 / 10.5, 12);
+    expect(Number(await vals.locator('[data-quantity="t1"]').getAttribute('data-value'))).toBeCloseTo(28.5 / 10.5, 12);
+    expect(await vals.evaluate((e) => e.querySelector('[data-quantity="t0"]')!.previousSibling!.textContent)).toBe(
+      ' (−) = ',
+    );
+    expect(await vals.evaluate((e) => e.querySelector('[data-quantity="t1"]')!.previousSibling!.textContent)).toBe(
+      ' (+) = ',
+    );
+    await page.close();
+  });
+
+  test('item 12: a degenerate triangle shows Shirley’s a..l and M = 0, and says why there is no unique solution', async () => {
+    // collinear vertices: b − a = (1, 1, 0), c − a = (2, 2, 0)
+    const { page } = await openPage(browser, base + '#a=0,0,-3&b=1,1,-3&c=2,2,-3');
+    expect(await page.getAttribute('[data-panel="triangle"] .case', 'data-case')).toBe('degenerate');
+    expect(await page.textContent('[data-panel="triangle"] .case')).toMatch(/collinear.*no unique solution/);
+    // e = (−4, 1, 3), d = (2, −0.5, −1): a..c = a − b, d..f = a − c, g..i = d, j..l = a − e
+    const want: Record<string, string> = {
+      a: '-1',
+      b: '-1',
+      c: '0',
+      d: '-2',
+      e: '-2',
+      f: '0',
+      g: '2',
+      h: '-0.5',
+      i: '-1',
+      j: '4',
+      k: '-1',
+      l: '-6',
+      M: '0',
+    };
+    for (const [k, v] of Object.entries(want)) {
+      expect(await value(page, 'triangle', k), k).toBe(v);
+      expect(
+        await page.textContent(`.matrix [data-quantity="${k}"], [data-step="M"] [data-quantity="${k}"]`),
+        k,
+      ).not.toBe('—');
+    }
+    // still a miss, its verdict not evaluated
+    expect(await value(page, 'triangle', 't')).toBe('NaN');
+    expect(await value(page, 'triangle', 'cramer.beta')).toBe('NaN');
+    await page.close();
+  });
+});
