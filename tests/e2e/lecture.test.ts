@@ -314,24 +314,33 @@ describe('items 7–12: what the triangle panel says', () => {
   });
 
   test('item 9: Cramer’s rows carry Cramer’s own numbers; the chosen method’s verdict is apart and labelled', async () => {
-    // Two ulps outside an edge: cramer hits, watertight (the default) misses — the two disagree.
+    // Two ulps outside an edge: cramer hits, watertight (the default) misses. A nearly parallel ray: both
+    // hit, and watertight's β, γ differ from Cramer's in the last bits. The page shows both, each in its place.
     const { page } = await openPage(browser, base);
-    await pick(page, 'data-hard-case', 'hc-near-edge');
-    await page.selectOption('#set-triangleMethod', 'watertight');
-    await page.selectOption('#set-precision', 'float64');
-    await settle(page);
-    const s = await pageState(page);
-    const ray = { origin: s.e, direction: s.d },
-      tri = { a: s.a, b: s.b, c: s.c };
-    const opts = { cullBackfaces: s.cullBackfaces, tMin: s.tMin ?? 0, tMax: s.tMax ?? Infinity };
-    const cr = traceTriangle(ray, tri, { ...opts, method: 'cramer' });
-    const wt = traceTriangle(ray, tri, { ...opts, method: 'watertight' });
-    expect(cr.hit).not.toBe(wt.hit);
-    expect(await value(page, 'triangle', 'cramer.beta')).toBe(String(cr.beta + 0));
-    expect(await value(page, 'triangle', 'cramer.gamma')).toBe(String(cr.gamma + 0));
-    expect(await value(page, 'triangle', 'cramer.tPlane')).toBe(String(cr.tPlane + 0));
-    expect(await value(page, 'triangle', 'beta')).toBe(String(wt.beta + 0));
-    expect(await value(page, 'triangle', 'gamma')).toBe(String(wt.gamma + 0));
+    let verdicts = 0,
+      bits = 0;
+    for (const id of ['hc-near-edge', 'hc-parallel']) {
+      await pick(page, 'data-hard-case', id);
+      await page.selectOption('#set-triangleMethod', 'watertight');
+      await page.selectOption('#set-precision', 'float64');
+      await settle(page);
+      const s = await pageState(page);
+      const ray = { origin: s.e, direction: s.d },
+        tri = { a: s.a, b: s.b, c: s.c };
+      const opts = { cullBackfaces: s.cullBackfaces, tMin: s.tMin ?? 0, tMax: s.tMax ?? Infinity };
+      const cr = traceTriangle(ray, tri, { ...opts, method: 'cramer' });
+      const wt = traceTriangle(ray, tri, { ...opts, method: 'watertight' });
+      if (cr.hit !== wt.hit) verdicts++;
+      if (cr.beta !== wt.beta) bits++;
+      expect(await value(page, 'triangle', 'cramer.beta'), id).toBe(String(cr.beta + 0));
+      expect(await value(page, 'triangle', 'cramer.gamma'), id).toBe(String(cr.gamma + 0));
+      expect(await value(page, 'triangle', 'cramer.tPlane'), id).toBe(String(cr.tPlane + 0));
+      expect(await value(page, 'triangle', 'beta'), id).toBe(String(wt.beta + 0));
+      expect(await value(page, 'triangle', 'gamma'), id).toBe(String(wt.gamma + 0));
+    }
+    // the two cases do tell the methods apart: one by its verdict, one by β's last bits
+    expect(verdicts).toBe(1);
+    expect(bits).toBeGreaterThanOrEqual(1);
     expect(await page.textContent('[data-panel="triangle"] .cramer-title')).toMatch(
       /Cramer’s rule, with its own numbers/,
     );
