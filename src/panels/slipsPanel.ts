@@ -36,8 +36,8 @@ export class SlipsPanel implements Panel {
         { class: 'slips' },
         item(
           'The normal’s sign',
-          h('span', {}, tex('n = (c - p)/R'), ' = ', v('slipNormal')),
-          [tex('n = (p - c)/R'), ' = ', v('rightNormal')],
+          h('span', {}, tex('n = {(c - p)/R}'), ' = ', v('slipNormal')),
+          [tex('n = {(p - c)/R}'), ' = ', v('rightNormal')],
           'The unit normal points outward, from the centre to the hit point.',
         ),
         item(

@@ -74,7 +74,7 @@ export class SpherePanel implements Panel {
     ];
     this.stableRow = row(
       'stable',
-      tex('\\Delta = 4A\\,(R - |l|)(R + |l|)'),
+      tex('\\Delta = {4A\\,(R - |l|)(R + |l|)}'),
       h(
         'span',
         { class: 'vals' },

@@ -475,3 +475,187 @@ describe('items 10–12: symbols, notation, a degenerate triangle', () => {
     await page.close();
   });
 });
+
+/** Every number the page writes, as shown. */
+const shownNumbers = (page: Page) =>
+  page.$$eval('.num, .label, .view-caption, .connector-text, .legend', (els) =>
+    els.filter((e) => (e as HTMLElement).offsetParent !== null).map((e) => e.textContent ?? ''),
+  );
+
+describe('items 14 and 15: hard cases and precisions', () => {
+  test('item 14: the tiny far sphere: an inset around e joined to the sphere with the scale written, a zero normal explained, powers as 10⁶', async () => {
+    const { page } = await openPage(browser, base);
+    await pick(page, 'data-hard-case', 'hc-tiny-far-32');
+    await settle(page);
+    expect(await page.evaluate(() => (window as unknown as { raylab: { regime(): string } }).raylab.regime())).toBe(
+      'far',
+    );
+    expect(await page.locator('.inset-frame').isVisible()).toBe(true);
+    const captions = await page.$$eval('.view-caption, .connector-text', (els) =>
+      els.filter((e) => (e as HTMLElement).offsetParent !== null).map((e) => e.textContent),
+    );
+    expect(captions).toEqual(
+      expect.arrayContaining(['around e · grid square 1', 'the sphere is 10³ from e along the ray']),
+    );
+    expect(captions.join(' ')).toMatch(/grid square 10⁻²/);
+    // e, its tip and the sphere's centre are all labelled in view
+    const labels = await page.$$eval('#view .label', (els) =>
+      els.filter((e) => (e as HTMLElement).style.display !== 'none').map((e) => e.textContent),
+    );
+    expect(labels).toEqual(expect.arrayContaining(['e', 'e + d', 'centre c']));
+    // float32 textbook rounds p onto c: n = (0, 0, 0), and the page says why
+    expect(
+      await page.getAttribute('[data-panel="sphere"] [data-vector="normal"] [data-quantity="normal.x"]', 'data-value'),
+    ).toBe('0');
+    expect(await page.locator('[data-panel="sphere"] .zero-note').isVisible()).toBe(true);
+    expect(await page.textContent('[data-panel="sphere"] .zero-note')).toMatch(
+      /^n = \(0, 0, 0\): p = e \+ t d rounded onto the centre c/,
+    );
+    expect(await page.textContent('[data-panel="sphere"] [data-quantity="C"]')).toBe('10⁶');
+    // every hard case: numbers as 10ⁿ, never 1e+6 or 1×10^6
+    const hard = await page.$$eval('[data-hard-case]', (els) => els.map((e) => e.getAttribute('data-hard-case')!));
+    for (const id of hard) {
+      await pick(page, 'data-hard-case', id);
+      const nums = await shownNumbers(page);
+      for (const n of nums) expect(n, id).not.toMatch(/\de[+-]?\d|\^|×10\d|x10/i);
+      // a zero normal is always explained, and only then
+      const zero = await page.evaluate(() =>
+        ['x', 'y', 'z'].every(
+          (k) =>
+            document
+              .querySelector(`[data-panel="sphere"] [data-quantity="normal.${k}"]`)!
+              .getAttribute('data-value') === '0',
+        ),
+      );
+      expect(await page.locator('[data-panel="sphere"] .zero-note').isVisible(), id).toBe(zero);
+    }
+    await page.screenshot({ path: 'test-results/hard-case-last.png' });
+    await page.close();
+  });
+
+  test('item 15: robust and exact with float32 run in float64 with a notice — never “Invalid input” or a verdict that differs', async () => {
+    const { page } = await openPage(browser, base);
+    await page.selectOption('#set-precision', 'float32');
+    for (const method of ['robust', 'exact']) {
+      await page.selectOption('#set-sphereMethod', method);
+      await page.selectOption('#set-triangleMethod', method);
+      await settle(page);
+      for (const panel of ['sphere', 'triangle']) {
+        expect(await page.textContent(`[data-panel="${panel}"] .case`), `${panel} ${method}`).not.toMatch(/Invalid/);
+        expect(await page.textContent(`[data-panel="${panel}"] .err-note`), `${panel} ${method}`).toBe('');
+        const note = page.locator(`[data-panel="${panel}"] .precision-note`);
+        expect(await note.isVisible()).toBe(true);
+        expect(await note.textContent()).toBe(
+          `${method} has no float32 version: it runs in float64 here (the precision setting applies to the methods that have it).`,
+        );
+      }
+      expect(await page.locator('.settings-notice').isVisible()).toBe(true);
+      expect(await page.textContent('.settings-notice')).toMatch(/no float32 version: computed in float64 instead/);
+      const option = await page.$eval(`#set-sphereMethod option[value="${method}"]`, (o) => o.textContent);
+      expect(option).toBe(`${method} (float64 only)`);
+      // the float64 numbers: the sphere's two hits, t = 5/3 (e = (−4, 1, 3), d = (2, −0.5, −1), R = 1.5)
+      expect(Number(await value(page, 'sphere', 't'))).toBeCloseTo(5 / 3, 14);
+      expect(await value(page, 'triangle', 't')).toBe('4.2');
+    }
+    // back to a method that has float32: the notes go
+    await page.selectOption('#set-sphereMethod', 'stable');
+    await page.selectOption('#set-triangleMethod', 'watertight');
+    await settle(page);
+    expect(await page.locator('[data-panel="sphere"] .precision-note').isVisible()).toBe(false);
+    expect(await page.locator('.settings-notice').isVisible()).toBe(false);
+    await page.close();
+  });
+});
+
+/** In step mode: are the current step's rows in the side column's view, and does any formula break inside a term? */
+async function stepCheck(p: Page | Frame, n: number) {
+  return p.evaluate((n) => {
+    const side = document.querySelector('.side') as HTMLElement;
+    const view = side.getBoundingClientRect();
+    const panel = document.querySelector(`[data-panel="${n <= 7 ? 'sphere' : 'triangle'}"]`)!;
+    const ROWS: Record<number, string[]> = {
+      1: ['ray'],
+      2: ['implicit'],
+      3: ['subst'],
+      4: ['A', 'B', 'C'],
+      5: ['disc', 'stable'],
+      6: ['roots', 't', 'point'],
+      7: ['normal', 'plot'],
+      8: ['bary'],
+      9: ['system', 'matrix'],
+      10: ['M', 'beta', 'gamma', 'tplane', 'alpha'],
+      11: ['checks', 't'],
+    };
+    let top = Infinity,
+      bottom = -Infinity;
+    for (const name of ROWS[n])
+      for (const row of panel.querySelectorAll<HTMLElement>(`[data-step="${name}"]`)) {
+        if (row.classList.contains('case') || row.offsetParent === null) continue;
+        const r = row.getBoundingClientRect();
+        top = Math.min(top, r.top);
+        bottom = Math.max(bottom, r.bottom);
+      }
+    // Terms: a KaTeX line breaks only between its base boxes (.base from KaTeX in the browser, .katex-base
+    // from the build's typesetting); each box's parentheses must balance
+    // (a bracket around three terms, as in Cramer's β = [… + … + …]/M, may break between them).
+    const broken: string[] = [];
+    let bases = 0;
+    for (const base of panel.querySelectorAll<HTMLElement>('.katex-html > .base, .katex-html > .katex-base')) {
+      if (base.offsetParent === null) continue;
+      const t = base.textContent ?? '';
+      let depth = 0;
+      for (const ch of t) {
+        if (ch === '(') depth++;
+        if (ch === ')') depth--;
+      }
+      if (depth !== 0) broken.push(t);
+      bases++;
+    }
+    return {
+      top: top - view.top,
+      bottom: view.bottom - bottom,
+      fits: bottom - top <= view.height,
+      broken,
+      bases,
+      banner: (panel.querySelector('.case') as HTMLElement).offsetParent !== null,
+    };
+  }, n);
+}
+
+describe('item 16: step mode', () => {
+  for (const [w, h, mode] of [
+    [960, 540, 'embed=1'],
+    [1280, 720, 'lecture=1'],
+    [1920, 1080, 'lecture=1'],
+  ] as const)
+    test(`${mode} at ${w}×${h}: each step’s new rows in view, no formula broken inside a term, the case named with the roots`, async () => {
+      const { page } = await openPage(browser, base + `#${mode}&step=1&e=0,0,5&d=0,0,-1&center=0,0,0&radius=1`, w, h);
+      for (let n = 1; n <= 11; n++) {
+        if (n > 1) await page.keyboard.press('ArrowRight');
+        await settle(page);
+        await page.waitForTimeout(50);
+        await settle(page);
+        const c = await stepCheck(page, n);
+        expect(c.top, `step ${n}: the rows' top in view`).toBeGreaterThanOrEqual(-1);
+        if (c.fits) expect(c.bottom, `step ${n}: the rows' bottom in view`).toBeGreaterThanOrEqual(-1);
+        expect(c.broken, `step ${n}`).toEqual([]);
+        expect(c.bases, `step ${n}: formulas found`).toBeGreaterThan(0);
+        // the sphere's case names the roots: from step 6 on; the triangle's its inside test: step 11
+        expect(c.banner, `step ${n}: case banner`).toBe(n === 6 || n === 7 || n === 11);
+        if (n === 6) expect(await page.textContent('[data-panel="sphere"] .case')).toMatch(/^Two hits/);
+      }
+      await page.close();
+    });
+
+  test('the deck’s step figure: the roots (step 6) in view inside the slide', async () => {
+    const { page, close } = await openDeck('#/1');
+    const frame = page.frames()[1];
+    await ready(frame);
+    await settle(page);
+    const c = await stepCheck(frame, 6);
+    expect(c.top).toBeGreaterThanOrEqual(-1);
+    expect(c.bottom).toBeGreaterThanOrEqual(-1);
+    expect(c.broken).toEqual([]);
+    await close();
+  });
+});
