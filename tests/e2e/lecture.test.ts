@@ -659,3 +659,113 @@ describe('item 16: step mode', () => {
     await close();
   });
 });
+
+describe('the smaller list', () => {
+  test('1280×720: the live math comes before the settings, and A, B, C, Δ and the roots are on the first screen', async () => {
+    const { page } = await openPage(browser, base, 1280, 720);
+    const order = await page.$$eval('.side > [data-panel]', (els) => els.map((e) => e.getAttribute('data-panel')));
+    expect(order.indexOf('sphere')).toBeLessThan(order.indexOf('settings'));
+    expect(order.indexOf('triangle')).toBeLessThan(order.indexOf('settings'));
+    for (const step of ['A', 'B', 'C', 'disc', 'roots']) {
+      const box = (await page.locator(`[data-panel="sphere"] .row[data-step="${step}"]`).boundingBox())!;
+      expect(box.y + box.height, step).toBeLessThanOrEqual(720);
+    }
+    await page.close();
+  });
+
+  test('the scene is framed to the canvas: its handles reach into the lower half (no empty strip of grid below)', async () => {
+    for (const [w, h, hash] of [
+      [1280, 720, ''],
+      [1920, 1080, ''],
+      [1280, 720, '#lecture=1'],
+    ] as const) {
+      const { page } = await openPage(browser, base + hash, w, h);
+      const r = await page.evaluate(() => {
+        const api = (window as unknown as { raylab: { handleScreen(k: string): { x: number; y: number } } }).raylab;
+        const v = document.querySelector('#view canvas')!.getBoundingClientRect();
+        const ps = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c'].map((k) => api.handleScreen(k));
+        const ys = ps.map((p) => (p.y - v.top) / v.height),
+          xs = ps.map((p) => (p.x - v.left) / v.width);
+        return { lo: Math.max(...ys), hi: Math.min(...ys), wide: Math.max(...xs) - Math.min(...xs) };
+      });
+      // The scene fills the canvas: its handles span half its width or height, centred within 0.38–0.6 of
+      // the height (the legend keeps a strip at the bottom). Before the fix the lower 40% was empty grid.
+      const where = `${w}×${h}${hash}`;
+      expect(Math.max(r.lo - r.hi, r.wide), where).toBeGreaterThan(0.5);
+      expect((r.lo + r.hi) / 2, where).toBeGreaterThan(0.38);
+      expect((r.lo + r.hi) / 2, where).toBeLessThan(0.6);
+      await page.close();
+    }
+  });
+
+  test('number slots keep their width while a value changes (the layout does not jump)', async () => {
+    const { page } = await openPage(browser, base);
+    const width = () =>
+      page.$eval(
+        '[data-panel="sphere"] .row[data-step="A"] [data-quantity="A"]',
+        (e) => e.getBoundingClientRect().width,
+      );
+    const before = await width();
+    // d = (30, −0.5, −1): A = 901.25 — more digits than 5.25
+    await page.evaluate(() => {
+      const api = (window as unknown as { raylab: { state: { d: { x: number } }; schedule(b: boolean): void } }).raylab;
+      api.state.d.x = -30.123;
+      api.schedule(true);
+    });
+    await settle(page);
+    expect(await value(page, 'sphere', 'A')).not.toBe('5.25');
+    expect(await width()).toBe(before);
+    await page.close();
+  });
+
+  test('the legend names the α, β, γ areas, the normal, the axes and the grid', async () => {
+    const { page } = await openPage(browser, base + '#e=3,3,1&d=0,0,-1');
+    // a triangle miss: its plane is hit outside the triangle, the tinted areas reach outside
+    expect(await page.getAttribute('[data-panel="triangle"] .case', 'data-case')).toBe('outside');
+    const legend = page.locator('[data-legend]');
+    expect(await legend.isVisible()).toBe(true);
+    const text = (await legend.textContent())!;
+    expect(text).toMatch(
+      /α\s*β\s*γ: the sub-triangles opposite a, b, c; each one’s share of the area is its weight \(negative outside\)/,
+    );
+    expect(text).toMatch(/unit normal n/);
+    expect(text).toMatch(/axes x y z/);
+    expect(text).toMatch(/grid square: 1/);
+    expect(await legend.locator('.sw.alpha, .sw.beta, .sw.gamma').count()).toBe(3);
+    await page.close();
+  });
+
+  test('tMax has a control and a URL key: a hit beyond it is a miss', async () => {
+    const { page } = await openPage(browser, base);
+    expect(await value(page, 'triangle', 't')).toBe('4.2');
+    await page.fill('#set-tMax', '3');
+    await page.press('#set-tMax', 'Enter');
+    await settle(page);
+    expect(await value(page, 'triangle', 't')).toBe('NaN');
+    expect(await page.getAttribute('[data-check="range"]', 'class')).toMatch(/fail/);
+    expect(Number(await value(page, 'sphere', 't'))).toBeCloseTo(5 / 3, 14);
+    expect(await page.evaluate(() => location.hash)).toMatch(/tMax=3(&|$)/);
+    await page.goto(base + '#tMax=2');
+    await page.reload();
+    await ready(page);
+    expect(await page.inputValue('#set-tMax')).toBe('2');
+    expect(Number(await value(page, 'sphere', 't'))).toBeCloseTo(5 / 3, 14);
+    expect(await value(page, 'triangle', 't')).toBe('NaN');
+    await page.close();
+  });
+
+  test('projector mode: named so, and Cramer’s fractions grow with its type', async () => {
+    const { page } = await openPage(browser, base + '#step=10', 1280, 720);
+    const size = () =>
+      page.$eval('[data-panel="triangle"] .row[data-step="beta"] .katex-html', (e) => e.getBoundingClientRect().height);
+    const normal = await size();
+    const btn = page.locator('header.top button', { hasText: 'Projector mode' });
+    expect(await btn.getAttribute('aria-pressed')).toBe('false');
+    expect(await page.textContent('body')).not.toMatch(/Lecture type/i);
+    await btn.click();
+    await settle(page);
+    expect(await btn.getAttribute('aria-pressed')).toBe('true');
+    expect(await size()).toBeGreaterThan(1.4 * normal);
+    await page.close();
+  });
+});
