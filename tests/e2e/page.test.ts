@@ -267,6 +267,21 @@ describe('the page', () => {
     await settle(page);
     expect(await page.textContent('[data-panel="sphere"] .case')).toMatch(/Miss/);
     await page.waitForSelector('.speed-plot', { timeout: 120_000 });
+    // Issue 10 (item 13 and the smaller list): the ratios' pairing said in the table, u explained, chart text ≥ 12 px.
+    const caption = await page.textContent('.speed-table caption');
+    expect(caption).toMatch(/two rows with equal M tests\/s can show different ratios/);
+    expect(caption).toMatch(/u = 2⁻⁵³ for float64, 2⁻²⁴ for float32/);
+    expect(await page.textContent('.speed-table thead')).toMatch(/× three\.js \(paired\).*worst β, γ \(in u\)/);
+    const chart = await page.$eval('.speed-plot', (img) => {
+      const svg = decodeURIComponent(
+        (img as HTMLImageElement).src.slice((img as HTMLImageElement).src.indexOf(',') + 1),
+      );
+      const box = /viewBox="\s*[-\d.]+\s+[-\d.]+\s+([\d.]+)/.exec(svg);
+      const fonts = [...svg.matchAll(/font-size="([\d.]+)"/g)].map((m) => Number(m[1]));
+      return { css: img.getBoundingClientRect().width, width: box ? Number(box[1]) : 0, min: Math.min(...fonts) };
+    });
+    expect(chart.width).toBeGreaterThan(0);
+    expect((chart.css * chart.min) / chart.width).toBeGreaterThanOrEqual(12 - 1e-6);
     const rows = await page.$$eval('.speed-table tbody tr', (trs) => trs.map((tr) => tr.getAttribute('data-entry')));
     expect(rows).toContain('sphere three.js Ray');
     expect(rows).toContain('sphere three.js Ray, reused (P2)');
@@ -287,7 +302,7 @@ describe('the page', () => {
     expect(bary).toBeLessThanOrEqual(4);
     // robust timed against the methods it refines, as the CLI does
     expect(await page.textContent('[data-panel="speed"] [role="status"]')).toMatch(
-      /robust runs at \d\.\d\d× stable’s throughput and \d\.\d\d× watertight’s/,
+      /robust \(t certified within \d+ ulps\) runs at \d\.\d\d× stable’s throughput and \d\.\d\d× watertight’s/,
     );
     await page.locator('[data-panel="speed"]').screenshot({ path: 'test-results/speed-vs-error.png' });
     expect(log.errors).toEqual([]);
@@ -327,6 +342,17 @@ describe('the page', () => {
     const mt32 = await cast('moller-trumbore', 'float32');
     expect(mt32).toBeGreaterThan(10);
     expect(mt32).toBe(want('moller-trumbore', 'float32'));
+    // Issue 10: every colour the crack view paints has its entry in the legend (the orange pixels are a face).
+    const colours = await page.evaluate(() => {
+      const cv = document.querySelector('.crack-canvas') as HTMLCanvasElement;
+      const d = cv.getContext('2d')!.getImageData(0, 0, cv.width, cv.height).data;
+      const seen = new Set<string>();
+      for (let i = 0; i < d.length; i += 4) seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`);
+      return [...seen];
+    });
+    const legend = await page.$$eval('.crack-legend [data-rgb]', (els) => els.map((e) => e.getAttribute('data-rgb')));
+    expect(colours.length).toBeGreaterThanOrEqual(3);
+    for (const c of colours) expect(legend, `colour ${c} in the legend`).toContain(c);
     expect(await cast('cramer', 'float64')).toBe(want('cramer', 'float64'));
     await page.locator('[data-panel="cracks"]').screenshot({ path: 'test-results/cracks-mt-float32.png' });
     expect(await cast('watertight', 'float32')).toBe(0);
