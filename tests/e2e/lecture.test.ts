@@ -130,6 +130,8 @@ describe('items 4 and 6: the deck', () => {
 
   test('item 6: figures load one at a time and only near the current slide; far ones have no src', async () => {
     const { page, close } = await openDeck();
+    // item 10 in the deck: the sphere's centre is named as on the page
+    expect(await page.textContent('.slides > section:first-child')).toMatch(/the sphere with centre c and radius R/);
     // slide 0: its neighbour's figure (slide 1) alone loads; slides 2 and 3 are two and three away
     await page.waitForFunction(
       () => (window as unknown as { deckFigures: { states(): string[] } }).deckFigures.states()[0] === 'ready',
