@@ -675,7 +675,7 @@ describe('the smaller list', () => {
     await page.close();
   });
 
-  test('the scene is framed to the canvas: its handles reach into the lower half (no empty strip of grid below)', async () => {
+  test('the scene is framed to the canvas: its handles span half its width or height, centred above the legend (no empty strip of grid below)', async () => {
     for (const [w, h, hash] of [
       [1280, 720, ''],
       [1920, 1080, ''],
