@@ -396,6 +396,9 @@ const NEAR_DH = gamma(2),
  */
 const UNDERFLOW_NEAR = 512 * 2 ** -1074;
 
+/** Tier 2b's cascade terms of size u·R² (module scratch). */
+const CT = new Float64Array(10);
+
 /**
  * Tier 2b: one Newton step on P(t) = C + 2h·t + A·t² towards the root on
  * side σ = RIN[1] from t₀ = Ĉ/q (q = RIN[2], stable's q: only the start, E
@@ -484,73 +487,28 @@ function refineNear(x: Float64Array, i: number, prim: Float64Array, j: number): 
     py = fyl * gyl - (Py - fyh * gyh - fyl * gyh - fyh * gyl);
   const Pz = fhz * flz,
     pz = fzl * gzl - (Pz - fzh * gzh - fzl * gzh - fzh * gzl);
-  // Size u·R²: the cascade; its errors go to lo (in double), with their magnitudes.
+  // Size u·R²: the cascade (TwoSum into acc); its errors go to lo (in double), with their magnitudes.
+  CT[0] = e1;
+  CT[1] = e2;
+  CT[2] = e3;
+  CT[3] = sx;
+  CT[4] = sy;
+  CT[5] = sz;
+  CT[6] = -rrl;
+  CT[7] = 2 * Px;
+  CT[8] = 2 * Py;
+  CT[9] = 2 * Pz;
   let lo = 0,
-    mag = 0,
-    err: number;
-  b = acc;
-  acc = b + e1;
-  w = acc - b;
-  err = b - (acc - w) + (e1 - w);
-  lo += err;
-  mag += Math.abs(err);
-  b = acc;
-  acc = b + e2;
-  w = acc - b;
-  err = b - (acc - w) + (e2 - w);
-  lo += err;
-  mag += Math.abs(err);
-  b = acc;
-  acc = b + e3;
-  w = acc - b;
-  err = b - (acc - w) + (e3 - w);
-  lo += err;
-  mag += Math.abs(err);
-  b = acc;
-  acc = b + sx;
-  w = acc - b;
-  err = b - (acc - w) + (sx - w);
-  lo += err;
-  mag += Math.abs(err);
-  b = acc;
-  acc = b + sy;
-  w = acc - b;
-  err = b - (acc - w) + (sy - w);
-  lo += err;
-  mag += Math.abs(err);
-  b = acc;
-  acc = b + sz;
-  w = acc - b;
-  err = b - (acc - w) + (sz - w);
-  lo += err;
-  mag += Math.abs(err);
-  b = acc;
-  acc = b - rrl;
-  w = acc - b;
-  err = b - (acc - w) + (-rrl - w);
-  lo += err;
-  mag += Math.abs(err);
-  let tw = 2 * Px;
-  b = acc;
-  acc = b + tw;
-  w = acc - b;
-  err = b - (acc - w) + (tw - w);
-  lo += err;
-  mag += Math.abs(err);
-  tw = 2 * Py;
-  b = acc;
-  acc = b + tw;
-  w = acc - b;
-  err = b - (acc - w) + (tw - w);
-  lo += err;
-  mag += Math.abs(err);
-  tw = 2 * Pz;
-  b = acc;
-  acc = b + tw;
-  w = acc - b;
-  err = b - (acc - w) + (tw - w);
-  lo += err;
-  mag += Math.abs(err);
+    mag = 0;
+  for (let k = 0; k < 10; k++) {
+    const term = CT[k];
+    b = acc;
+    acc = b + term;
+    w = acc - b;
+    const err = b - (acc - w) + (term - w);
+    lo += err;
+    mag += Math.abs(err);
+  }
   // Size u²·R²: 2pᵢ exact, flᵢ² rounded (u·flᵢ² each, counted).
   const qx = flx * flx,
     qy = fly * fly,
