@@ -73,19 +73,19 @@ const sidePanels: Panel[] = [
 ];
 const panels: Panel[] = [header, announcer, ...stagePanels, ...sidePanels];
 
-document
-  .getElementById('app')!
-  .append(
-    header.el,
-    noticeEl,
-    announcer.el,
-    h(
-      'main',
-      { class: 'layout' },
-      h('div', { class: 'stage' }, viewEl, viewMsg, ...stagePanels.map((p) => p.el)),
-      h('div', { class: 'side' }, ...sidePanels.map((p) => p.el)),
-    ),
-  );
+document.getElementById('app')!.append(
+  header.el,
+  noticeEl,
+  announcer.el,
+  h(
+    'main',
+    { class: 'layout' },
+    h('div', { class: 'stage' }, viewEl, viewMsg, ...stagePanels.map((p) => p.el)),
+    // The column scrolls on its own: focusable, so the keyboard can scroll it where it holds no control
+    // (step mode shows one derivation panel, nothing to Tab to).
+    h('div', { class: 'side', tabindex: 0, role: 'region', 'aria-label': 'The math' }, ...sidePanels.map((p) => p.el)),
+  ),
+);
 showNotices(notices);
 showFullValues(document);
 
