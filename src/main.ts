@@ -81,9 +81,12 @@ document.getElementById('app')!.append(
     'main',
     { class: 'layout' },
     h('div', { class: 'stage' }, viewEl, viewMsg, ...stagePanels.map((p) => p.el)),
-    // The column scrolls on its own: focusable, so the keyboard can scroll it where it holds no control
-    // (step mode shows one derivation panel, nothing to Tab to).
-    h('div', { class: 'side', tabindex: 0, role: 'region', 'aria-label': 'The math' }, ...sidePanels.map((p) => p.el)),
+    h(
+      'div',
+      // It scrolls on its own: focusable, so the keyboard can scroll it too (axe: scrollable-region-focusable).
+      { class: 'side', tabindex: '0', role: 'region', 'aria-label': 'Formulas and numbers' },
+      ...sidePanels.map((p) => p.el),
+    ),
   ),
 );
 showNotices(notices);
