@@ -16,10 +16,11 @@ import {
   type CastScene,
 } from '../../src/math';
 import { robustBarycentricCount } from '../../src/math/cast';
-import { cameraBasis, createCamera, fillPixelRays, sceneMiddle } from '../../src/eye/camera';
+import { DEFAULT_HEIGHT, DEFAULT_WIDTH, cameraBasis, createCamera, fillPixelRays, sceneMiddle } from '../../src/eye/camera';
 import { prng } from '../../src/bench/scene';
 import { defaultState } from '../../src/state/state';
 import { show } from './helpers';
+import { scaled } from '../profile';
 
 /** Every method × precision that has a batch kernel (robust has no float32 one). */
 const COMBOS = castCombinations();
@@ -104,7 +105,11 @@ function expectSameAsTraces(rays: Float64Array, scene: CastScene, hits: CastHits
 
 function defaultImage() {
   const s = defaultState();
-  const cam = cameraBasis(createCamera(), s.e, sceneMiddle(s.center, s.a, s.b, s.c, { x: 0, y: 0, z: 0 }));
+  // The mutation profile casts a 64 × 36 image of the same view (1/16 of the rays).
+  const cam = cameraBasis(createCamera(), s.e, sceneMiddle(s.center, s.a, s.b, s.c, { x: 0, y: 0, z: 0 }), {
+    width: scaled(DEFAULT_WIDTH, 64),
+    height: scaled(DEFAULT_HEIGHT, 36),
+  });
   const rays = new Float64Array(6 * cam.width * cam.height);
   fillPixelRays(cam, rays);
   const scene: CastScene = {
@@ -123,8 +128,8 @@ describe('castRays equals the traces, bit for bit', () => {
     const { sphereHits, triangleHits } = expectSameAsTraces(img.rays, img.scene, hits, o, `${sm}/${tm}/${p}`);
     expect(count).toBe(sphereHits + triangleHits);
     // The default view shows both primitives (the triangle partly behind the sphere).
-    expect(sphereHits).toBeGreaterThan(5000);
-    expect(triangleHits).toBeGreaterThan(50);
+    expect(sphereHits).toBeGreaterThan(scaled(5000, 300));
+    expect(triangleHits).toBeGreaterThan(scaled(50, 3));
   });
 
   /**
