@@ -16,7 +16,14 @@ import {
   type CastScene,
 } from '../../src/math';
 import { robustBarycentricCount } from '../../src/math/cast';
-import { DEFAULT_HEIGHT, DEFAULT_WIDTH, cameraBasis, createCamera, fillPixelRays, sceneMiddle } from '../../src/eye/camera';
+import {
+  DEFAULT_HEIGHT,
+  DEFAULT_WIDTH,
+  cameraBasis,
+  createCamera,
+  fillPixelRays,
+  sceneMiddle,
+} from '../../src/eye/camera';
 import { prng } from '../../src/bench/scene';
 import { defaultState } from '../../src/state/state';
 import { show } from './helpers';
