@@ -203,12 +203,17 @@ window.raylab = {
 tick();
 startScene().then(() => {
   schedule(true);
+  // Loaded: the page and its 3D view are built. A deck loads its figures one
+  // after another and starts the next on this: a figure on a slide not shown
+  // draws no frame until it is (Chromium throttles an off-screen frame from
+  // another origin, as every file:// page is), so it cannot wait for 'ready'.
+  if (window.parent !== window) window.parent.postMessage({ raylab: 'loaded' }, '*');
   // Ready once the first full frame with the 3D view has run.
   requestAnimationFrame(() => {
     const api = window.raylab as { ready: boolean; readyAt: number };
     api.readyAt = performance.now();
     api.ready = true;
-    // A deck loads its figures one after another: this one is done (src/deck/deck.ts).
+    // The first frame is drawn (src/deck/deck.ts times it).
     if (window.parent !== window) window.parent.postMessage({ raylab: 'ready' }, '*');
   });
 });

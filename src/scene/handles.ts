@@ -79,6 +79,7 @@ export class Handles {
       b: make(COLORS.triangle),
       c: make(COLORS.triangle),
     };
+    geo.deleteAttribute('normal'); // unlit: shares the view's unlit program (shareBasicPrograms)
     const el = view.canvas;
     // Capture phase: runs before OrbitControls' own listener on the canvas.
     el.addEventListener('pointerdown', this.down, { capture: true });

@@ -31,7 +31,8 @@ import {
   LineDashedMaterial,
   Mesh,
   MeshBasicMaterial,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
+  Object3D,
   PerspectiveCamera,
   Scene,
   SphereGeometry,
@@ -119,8 +120,37 @@ function setSegment(line: Line, origin: Vec3, p: Vec3, q: Vec3): void {
 function triangleMesh(color: number, opacity: number): Mesh {
   const g = new BufferGeometry();
   g.setAttribute('position', new BufferAttribute(new Float32Array(9), 3));
-  const m = new MeshBasicMaterial({ color, transparent: true, opacity, side: DoubleSide, depthWrite: false });
+  const m = new MeshBasicMaterial({
+    color,
+    transparent: true,
+    opacity,
+    side: DoubleSide,
+    depthWrite: false,
+    forceSinglePass: true,
+  });
   return new Mesh(g, m);
+}
+
+/**
+ * Makes the unlit objects under `root` share shader programs. three.js
+ * compiles one program per distinct material setup (opaque or transparent,
+ * with or without vertex normals, …); a software renderer — a deck's figure on
+ * a machine without a GPU, or CI's Chromium — spends tens of milliseconds on
+ * each before the first frame shows. Unlit materials become transparent (an
+ * opaque colour blends to itself, and renderOrder −1 keeps them drawn before
+ * the see-through ones, as when they were opaque), and their geometries drop
+ * the normals they never read. The lit sphere keeps its own geometry's.
+ */
+export function shareBasicPrograms(root: Object3D): void {
+  root.traverse((o) => {
+    const { material, geometry } = o as Mesh;
+    if (!(material instanceof MeshBasicMaterial || material instanceof LineBasicMaterial)) return;
+    if (!material.transparent) {
+      material.transparent = true;
+      o.renderOrder = Math.min(o.renderOrder, -1);
+    }
+    if (geometry?.hasAttribute('normal')) geometry.deleteAttribute('normal');
+  });
 }
 
 /** The triangle p, q, r drawn from `origin` (vertices relative to it). */
@@ -342,17 +372,21 @@ export class SceneView {
     // Sphere: translucent surface and a faint wireframe for depth; its tangent
     // plane for regime huge.
     const unit = new SphereGeometry(1, 48, 32);
-    const sphereMaterial = new MeshStandardMaterial({
+    const sphereMaterial = new MeshLambertMaterial({
       color: COLORS.sphere,
       transparent: true,
       opacity: 0.28,
       depthWrite: false,
-      roughness: 0.5,
       side: DoubleSide,
+      // One pass, not three.js's back-then-front pair for a transparent double-sided
+      // material: each pair is another shader program, and a software renderer (a
+      // deck's figure on a machine without a GPU) spends ~100 ms compiling each.
+      forceSinglePass: true,
     });
     this.sphereMesh = new Mesh(unit, sphereMaterial);
     this.sphereWire = new Mesh(
-      unit,
+      // its own copy of the sphere without normals (shareBasicPrograms)
+      unit.clone(),
       new MeshBasicMaterial({ color: COLORS.sphere, wireframe: true, transparent: true, opacity: 0.18 }),
     );
     this.spherePatch = new Mesh(new CircleGeometry(1, 64), sphereMaterial);
@@ -392,6 +426,7 @@ export class SceneView {
       () => new ArrowHelper(new Vector3(0, 1, 0), new Vector3(), 0.9, COLORS.normal, 0.2, 0.1),
     );
     for (let i = 0; i < 3; i++) this.world.add(this.hitMarks[i], this.normals[i]);
+    shareBasicPrograms(this.world);
   }
 
   /** Light or dark theme colours (in place). */

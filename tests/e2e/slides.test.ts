@@ -237,10 +237,24 @@ describe('offline', () => {
     expect(await slide()).toBe(0);
     const frames = page.frames().slice(1);
     expect(frames).toHaveLength(3);
+    type Figures = { states(): string[]; times: { loaded: number }[] };
+    const figures = () =>
+      page.evaluate(() => {
+        const f = (window as unknown as { deckFigures: Figures }).deckFigures;
+        return { states: f.states(), loaded: f.times.map((t) => Number.isFinite(t.loaded)) };
+      });
+    // On slide 0 the next slide's figure loads and says so, though it draws no
+    // frame there (an off-screen file:// frame is throttled): the deck hears
+    // 'loaded' from it, not its 15 s give-up (which records no time).
+    await expect.poll(async () => (await figures()).loaded[0], { timeout: 30_000 }).toBe(true);
+    expect((await figures()).states[2]).toBe('waiting');
     // → goes to the step-mode figure; its frame renders
     await page.keyboard.press('ArrowRight');
     await expect.poll(slide).toBe(1);
     await ready(frames[0]);
+    await expect.poll(async () => (await figures()).states[0]).toBe('ready');
+    // … and the figure of slide 2, now a neighbour, loads in turn
+    await expect.poll(async () => (await figures()).loaded[1], { timeout: 30_000 }).toBe(true);
     expect(await value(frames[0], 'sphere', 'discriminant')).toBe('4');
     expect(await frames[0].evaluate(() => document.hasFocus())).toBe(false);
     // click into the frame: now → steps the derivation, not the deck
