@@ -87,10 +87,12 @@ function load(f: Figure): void {
 
 /**
  * Loads what the current slide needs: the nearest waiting figure within NEAR
- * slides, one at a time — the next starts when the one loading is ready.
+ * slides, one at a time — the next starts when the one loading has loaded.
  */
 function loadNear(here = deck.getIndices().h): void {
   if (figures.some((f) => f.state === 'loading')) return;
+  // The figure on screen draws its first frame before the next starts loading.
+  if (figures.some((f) => f.slide === here && f.state === 'loaded')) return;
   const next = figures
     .filter((f) => f.state === 'waiting' && Math.abs(f.slide - here) <= NEAR)
     .sort((a, b) => Math.abs(a.slide - here) - Math.abs(b.slide - here) || a.slide - b.slide)[0];
