@@ -20,6 +20,7 @@
 // stale file: a full run takes hours on two cores (docs/mutation.md), so a gate
 // on it would stop every kernel change from landing for hours.
 import { readFileSync, writeFileSync } from 'node:fs';
+import { score } from './mutation-summary.mjs';
 
 export const KERNELS = [
   'src/math/sphere.ts',
@@ -37,13 +38,6 @@ const DOC = 'docs/mutation.md';
 const INCREMENTAL = 'docs/mutation/stryker-incremental.json';
 const BEGIN = '<!-- freshness:begin (node build/mutation-fresh.mjs --write) -->';
 const END = '<!-- freshness:end -->';
-
-/** Stryker's score: killed and timed-out over every mutant but ignored and compile/runtime errors. */
-function score(mutants) {
-  const killed = mutants.filter((m) => m.status === 'Killed' || m.status === 'Timeout').length;
-  const valid = mutants.filter((m) => !['Ignored', 'CompileError', 'RuntimeError'].includes(m.status)).length;
-  return { killed, valid, pct: valid ? (100 * killed) / valid : NaN };
-}
 
 function table() {
   const files = JSON.parse(readFileSync(INCREMENTAL, 'utf8')).files;
