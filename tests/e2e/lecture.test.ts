@@ -158,6 +158,29 @@ describe('items 4 and 6: the deck', () => {
   });
 });
 
+describe('item 6: a figure is quick to draw first', () => {
+  test("the deck's step figure compiles at most 5 shader programs; the whole page at most 6", async () => {
+    // A software WebGL (a deck's figure on a machine without a GPU, and CI's
+    // Chromium) compiles each program before the first frame shows. Unlit
+    // objects share programs (shareBasicPrograms) and transparent double-sided
+    // ones take one pass: 7 → 5 for this figure.
+    const programs = async (hash: string) => {
+      const { page } = await openPage(browser, base + hash);
+      const n = await page.evaluate(
+        () => (window as unknown as { raylab: { renderInfo(): { programs: number } } }).raylab.renderInfo().programs,
+      );
+      await page.close();
+      return n;
+    };
+    expect(
+      await programs(
+        '#e=0,0,5&d=0,0,-1&center=0,0,0&radius=1&a=2.5,-2.5,-2&b=4.5,-2.5,-2&c=2.5,-0.5,-2&view=sphere&step=6&embed=1',
+      ),
+    ).toBeLessThanOrEqual(5);
+    expect(await programs('')).toBeLessThanOrEqual(6);
+  });
+});
+
 /** Every shown label of the 3D view and every shown handle, in page px. */
 async function labelsAndHandles(page: Page) {
   return page.evaluate(() => {
