@@ -42,8 +42,9 @@ const rounds = Number(process.env.BENCH_ROUNDS ?? 21);
 // of a machine with up to 4: on this project's 2-vCPU machines the two are not
 // alike — measured, cramer float64 at 0.90 ms a pass on one and 1.63 ms on the
 // other in the same minute while three.js's P2 changed only 3.7 → 4.4 ms (the
-// slow vCPU's physical core is shared on the host, which halves the kernels'
-// floating-point throughput and hardly touches the peer's pointer chasing), so
+// cause is outside the VM — likely a host core shared with other work, which
+// slows the kernels' floating-point throughput more than the peer's pointer
+// chasing), so
 // an unpinned child's ratio depended on where the scheduler put it: 4.3× or
 // 2.7×. The report gives each pair's figure on the CPU where its kernel ran
 // fastest (the uncontended one) and, beside it, on the slowest.
@@ -98,7 +99,7 @@ if (pairArg >= 0 || baseArg >= 0) {
 
 // REPEATS fresh processes per pair, the repeats interleaved (every pair once,
 // then every pair again), so drift in the machine's load falls on all pairs
-// alike; the run with the median ratio is reported.
+// alike; on each CPU the run with the median ratio is kept (perCpu).
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
 const pairs: { kind: Kind; m: Contender; peer: PeerId }[] = [];
 for (const [kind, ms] of [
@@ -136,14 +137,11 @@ const slowest = (kind: Kind, m: Contender, peer: PeerId) => pairRuns(kind, m, pe
 const times = (kind: Kind, ms: Contender[], peer: PeerId) => ms.map((m) => timing(kind, m, peer));
 // The base's time per pass is the "peer" of a --base pair.
 const baseOn = (ts: Run[]) => perCpu(ts, (t) => 1 / t.peerMTestsPerS);
-const robustVsBase = {
-  sphere: Object.fromEntries(ROBUST_ULPS.map((u, k) => [u, baseOn(baseRuns.sphere[k])[0].ratio])),
-  triangle: Object.fromEntries(ROBUST_ULPS.map((u, k) => [u, baseOn(baseRuns.triangle[k])[0].ratio])),
-};
-const robustVsBaseSlow = {
-  sphere: Object.fromEntries(ROBUST_ULPS.map((u, k) => [u, baseOn(baseRuns.sphere[k]).at(-1)!.ratio])),
-  triangle: Object.fromEntries(ROBUST_ULPS.map((u, k) => [u, baseOn(baseRuns.triangle[k]).at(-1)!.ratio])),
-};
+/** robust against its base, keyed by maxUlps, on the CPU where the base ran fastest (`end` 0) or slowest (−1). */
+const vsBaseOn = (k: Kind, end: 0 | -1) =>
+  Object.fromEntries(ROBUST_ULPS.map((u, i) => [u, baseOn(baseRuns[k][i]).at(end)!.ratio]));
+const robustVsBase = { sphere: vsBaseOn('sphere', 0), triangle: vsBaseOn('triangle', 0) };
+const robustVsBaseSlow = { sphere: vsBaseOn('sphere', -1), triangle: vsBaseOn('triangle', -1) };
 const vsBase = (k: Kind) =>
   ROBUST_ULPS.map(
     (u) =>

@@ -18,7 +18,7 @@ import {
 } from 'three';
 import type { AppState } from '../state/state';
 import type { LabelLayer } from './labels';
-import { COLORS, INSET, MAIN, type SceneView } from './view';
+import { COLORS, INSET, MAIN, shareBasicPrograms, type SceneView } from './view';
 
 export type HandleKey = 'e' | 'dTip' | 'center' | 'radius' | 'a' | 'b' | 'c';
 export const HANDLE_KEYS: readonly HandleKey[] = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c'];
@@ -79,7 +79,8 @@ export class Handles {
       b: make(COLORS.triangle),
       c: make(COLORS.triangle),
     };
-    geo.deleteAttribute('normal'); // unlit: shares the view's unlit program (shareBasicPrograms)
+    // unlit: the view's shared programs (they are transparent already; this drops their normals)
+    for (const m of Object.values(this.meshes)) shareBasicPrograms(m);
     const el = view.canvas;
     // Capture phase: runs before OrbitControls' own listener on the canvas.
     el.addEventListener('pointerdown', this.down, { capture: true });

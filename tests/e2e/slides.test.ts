@@ -237,24 +237,10 @@ describe('offline', () => {
     expect(await slide()).toBe(0);
     const frames = page.frames().slice(1);
     expect(frames).toHaveLength(3);
-    type Figures = { states(): string[]; times: { loaded: number }[] };
-    const figures = () =>
-      page.evaluate(() => {
-        const f = (window as unknown as { deckFigures: Figures }).deckFigures;
-        return { states: f.states(), loaded: f.times.map((t) => Number.isFinite(t.loaded)) };
-      });
-    // On slide 0 the next slide's figure loads and says so, though it draws no
-    // frame there (an off-screen file:// frame is throttled): the deck hears
-    // 'loaded' from it, not its 15 s give-up (which records no time).
-    await expect.poll(async () => (await figures()).loaded[0], { timeout: 30_000 }).toBe(true);
-    expect((await figures()).states[2]).toBe('waiting');
     // → goes to the step-mode figure; its frame renders
     await page.keyboard.press('ArrowRight');
     await expect.poll(slide).toBe(1);
     await ready(frames[0]);
-    await expect.poll(async () => (await figures()).states[0]).toBe('ready');
-    // … and the figure of slide 2, now a neighbour, loads in turn
-    await expect.poll(async () => (await figures()).loaded[1], { timeout: 30_000 }).toBe(true);
     expect(await value(frames[0], 'sphere', 'discriminant')).toBe('4');
     expect(await frames[0].evaluate(() => document.hasFocus())).toBe(false);
     // click into the frame: now → steps the derivation, not the deck
@@ -279,6 +265,31 @@ describe('offline', () => {
     expect(await value(frames[2], 'strip', 'gamma')).toBe('0.5');
     await page.screenshot({ path: 'test-results/deck-edge.png' });
     expect(errors).toEqual([]);
+    await ctx.close();
+  });
+});
+
+describe('offline deck, with slide transitions', () => {
+  test('a neighbour starts loading only once the figure on screen has drawn its first frame', async () => {
+    // With transitions the next slide sits off-screen, where a file:// figure
+    // draws no frames: it is 'loaded', not 'ready', until its slide shows.
+    const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 }, offline: true });
+    const page = await ctx.newPage();
+    await page.goto(deckFile);
+    type T = { loading: number; loaded: number; ready: number };
+    const deckFigures = () =>
+      page.evaluate(() => {
+        const f = (window as unknown as { deckFigures: { states(): string[]; times: T[] } }).deckFigures;
+        return { states: f.states(), times: f.times };
+      });
+    await expect.poll(async () => (await deckFigures()).states[0], { timeout: 30_000 }).toBe('loaded');
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(async () => (await deckFigures()).states[1], { timeout: 30_000 }).not.toBe('waiting');
+    const { times } = await deckFigures();
+    // 'loaded' came from the figure, not from the deck's 15 s give-up (which records no time)
+    expect(Number.isFinite(times[0].loaded)).toBe(true);
+    expect(Number.isFinite(times[0].ready)).toBe(true);
+    expect(times[1].loading).toBeGreaterThanOrEqual(times[0].ready);
     await ctx.close();
   });
 });
