@@ -18,7 +18,7 @@ import {
 } from 'three';
 import type { AppState } from '../state/state';
 import type { LabelLayer } from './labels';
-import { COLORS, INSET, MAIN, shareBasicPrograms, type SceneView } from './view';
+import { COLORS, HANDLE_LAYER, INSET, MAIN, shareBasicPrograms, type SceneView } from './view';
 
 export type HandleKey = 'e' | 'dTip' | 'center' | 'radius' | 'a' | 'b' | 'c';
 export const HANDLE_KEYS: readonly HandleKey[] = ['e', 'dTip', 'center', 'radius', 'a', 'b', 'c'];
@@ -65,8 +65,9 @@ export class Handles {
   ) {
     const geo = new SphereGeometry(1, 16, 12);
     const make = (color: number) => {
-      const m = new Mesh(geo, new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.9 }));
-      m.renderOrder = 10;
+      // On top of the scene: drawn in their own layer over a cleared depth buffer (SceneView.drawPass).
+      const m = new Mesh(geo, new MeshBasicMaterial({ color, transparent: true, opacity: 0.9 }));
+      m.layers.set(HANDLE_LAYER);
       view.world.add(m);
       return m;
     };

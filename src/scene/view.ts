@@ -17,18 +17,14 @@
 import {
   AmbientLight,
   ArrowHelper,
-  AxesHelper,
   BufferAttribute,
   BufferGeometry,
   CircleGeometry,
   Color,
   DirectionalLight,
   DoubleSide,
-  GridHelper,
   Group,
-  Line,
-  LineBasicMaterial,
-  LineDashedMaterial,
+  LineSegments,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
@@ -61,6 +57,9 @@ export const COLORS = {
   handle: 0xcc79a7,
 };
 
+/** The axes x, y, z: the legend's colours (style.css .axis-x, .axis-y, .axis-z). */
+const AXIS_COLORS = [0xd62020, 0x1f9e1f, 0x2050e0];
+
 /** The views drawn into the canvas: the main one, and the inset around e (regime far). */
 export const MAIN = 0;
 export const INSET = 1;
@@ -91,29 +90,83 @@ const INSET_MARGIN = 8;
 /** How much of the view the fitted scene fills (room for the labels). */
 const FILL = 0.78;
 
-function segment(material: LineBasicMaterial | LineDashedMaterial): Line {
+/**
+ * Lines share the unlit meshes' material type. A software WebGL (SwiftShader:
+ * a deck's figure on a machine without a GPU, CI's Chromium) compiles a
+ * pipeline for each distinct program × primitive × depth, cull and blend setup
+ * the first frame draws, at some 60 ms each. Drawn with three.js's line
+ * materials, vertex colours and dashes, and as line strips, the step figure's
+ * first frame had 7 of them; every line here is a LineSegments with a
+ * MeshBasicMaterial, which the meshes' program draws as well.
+ */
+function lines(positions: Float32Array, material: MeshBasicMaterial): LineSegments {
   const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(new Float32Array(6), 3));
-  g.setAttribute('lineDistance', new BufferAttribute(new Float32Array(2), 1));
-  return new Line(g, material);
+  g.setAttribute('position', new BufferAttribute(positions, 3));
+  return new LineSegments(g, material);
 }
+
+const segment = (material: MeshBasicMaterial): LineSegments => lines(new Float32Array(6), material);
+
+/** How many dashes the ray behind e is drawn with (baked into its geometry, not a dashed material). */
+const DASHES = 28;
+/** A dash's share of its period (the old dashed material's 1/48 dash and 1/70 gap of the view). */
+const DASH_SHARE = 70 / (48 + 70);
+
+/** The grid's 20 × 20 squares of side 1 around the origin (GridHelper's lines): the two centre lines, or the others. */
+function gridLines(centre: boolean): Float32Array {
+  const out: number[] = [];
+  for (let k = -10; k <= 10; k++) {
+    if ((k === 0) !== centre) continue;
+    out.push(-10, 0, k, 10, 0, k, k, 0, -10, k, 0, 10);
+  }
+  return new Float32Array(out);
+}
+
+/** An arrow whose shaft is a LineSegments with a MeshBasicMaterial (see `lines`): ArrowHelper's own is a line strip. */
+function arrow(dir: Vector3, length: number, color: number, head: number, width: number): ArrowHelper {
+  const a = new ArrowHelper(dir, new Vector3(), length, color, head, width);
+  const shaft = new LineSegments(a.line.geometry, new MeshBasicMaterial({ color, toneMapped: false }));
+  shaft.matrixAutoUpdate = false;
+  shaft.matrix.copy(a.line.matrix);
+  shaft.scale.copy(a.line.scale);
+  (a.line.material as MeshBasicMaterial).dispose();
+  a.remove(a.line);
+  a.line = shaft;
+  a.add(shaft);
+  return a;
+}
+
+/** The layer the handles are drawn in: after the rest, over a cleared depth buffer (on top, in the same pipeline as the other unlit meshes). */
+export const HANDLE_LAYER = 1;
 
 /**
  * The segment p → q drawn from `origin` (the line's position: its vertices
  * are p − origin and q − origin, small next to the view when the origin is
  * near it).
  */
-function setSegment(line: Line, origin: Vec3, p: Vec3, q: Vec3): void {
+function setSegment(line: LineSegments, origin: Vec3, p: Vec3, q: Vec3): void {
   line.position.set(origin.x, origin.y, origin.z);
   const pos = line.geometry.getAttribute('position') as BufferAttribute;
   pos.setXYZ(0, p.x - origin.x, p.y - origin.y, p.z - origin.z);
   pos.setXYZ(1, q.x - origin.x, q.y - origin.y, q.z - origin.z);
   pos.needsUpdate = true;
-  // The dashes need distances along the line; set in place (computeLineDistances allocates).
-  const dist = line.geometry.getAttribute('lineDistance') as BufferAttribute;
-  dist.setX(0, 0);
-  dist.setX(1, Math.hypot(q.x - p.x, q.y - p.y, q.z - p.z));
-  dist.needsUpdate = true;
+  line.geometry.computeBoundingSphere();
+}
+
+/** The segment q → p in DASHES dashes, drawn from `origin` (as setSegment). */
+function setDashes(line: LineSegments, origin: Vec3, p: Vec3, q: Vec3): void {
+  line.position.set(origin.x, origin.y, origin.z);
+  const pos = line.geometry.getAttribute('position') as BufferAttribute;
+  const dx = p.x - q.x,
+    dy = p.y - q.y,
+    dz = p.z - q.z;
+  for (let i = 0; i < DASHES; i++) {
+    const s0 = i / DASHES,
+      s1 = (i + DASH_SHARE) / DASHES;
+    pos.setXYZ(2 * i, q.x - origin.x + s0 * dx, q.y - origin.y + s0 * dy, q.z - origin.z + s0 * dz);
+    pos.setXYZ(2 * i + 1, q.x - origin.x + s1 * dx, q.y - origin.y + s1 * dy, q.z - origin.z + s1 * dz);
+  }
+  pos.needsUpdate = true;
   line.geometry.computeBoundingSphere();
 }
 
@@ -144,7 +197,7 @@ function triangleMesh(color: number, opacity: number): Mesh {
 export function shareBasicPrograms(root: Object3D): void {
   root.traverse((o) => {
     const { material, geometry } = o as Mesh;
-    if (!(material instanceof MeshBasicMaterial || material instanceof LineBasicMaterial)) return;
+    if (!(material instanceof MeshBasicMaterial)) return;
     if (!material.transparent) {
       material.transparent = true;
       o.renderOrder = Math.min(o.renderOrder, -1);
@@ -251,18 +304,21 @@ export class SceneView {
   private readonly spherePatch: Mesh;
   private readonly triMesh: Mesh;
   private readonly subTris: [Mesh, Mesh, Mesh];
-  private readonly rayNear: Line;
-  private readonly rayFar: Line;
-  private readonly rayBack: Line;
+  private readonly rayNear: LineSegments;
+  private readonly rayFar: LineSegments;
+  private readonly rayBack: LineSegments;
   private readonly dArrow: ArrowHelper;
   private readonly e1Arrow: ArrowHelper;
   private readonly e2Arrow: ArrowHelper;
   private readonly hitMarks: Mesh[];
   private readonly normals: ArrowHelper[];
-  private readonly rayMaterial: LineBasicMaterial;
-  private readonly rayBackMaterial: LineDashedMaterial;
-  private readonly grid: GridHelper;
-  private readonly axes: AxesHelper;
+  private readonly rayMaterial: MeshBasicMaterial;
+  private readonly rayBackMaterial: MeshBasicMaterial;
+  /** The grid's centre lines and its other lines (GridHelper's two colours), and their group. */
+  private readonly gridCentre = new MeshBasicMaterial();
+  private readonly gridRest = new MeshBasicMaterial();
+  private readonly grid = new Group();
+  private readonly axes = new Group();
   private readonly insetFrame: HTMLElement;
   private readonly insetCaption: HTMLElement;
   private readonly mainCaption: HTMLElement;
@@ -276,6 +332,7 @@ export class SceneView {
   /** Label text and visibility, kept from update() for the layout in render(). */
   private readonly markShown = [false, false, false];
   private readonly clearColor = new Color();
+  private readonly gridTint = new Color();
   /** The canvas's CSS size, kept by resize(): reading clientWidth would force a layout. */
   width = 1;
   height = 1;
@@ -358,14 +415,23 @@ export class SceneView {
     this.controls.update();
 
     this.scene.add(this.world);
-    this.scene.add(new AmbientLight(0xffffff, 1.6));
+    const ambient = new AmbientLight(0xffffff, 1.6);
     const sun = new DirectionalLight(0xffffff, 1.8);
     sun.position.set(4, 8, 6);
-    this.scene.add(sun);
-    this.grid = new GridHelper(20, 20, 0x888888, 0xcccccc);
+    // Lit in the handles' layer too: three.js keys a program on the lights a
+    // pass sees, so without them the handles' pass would compile its own.
+    ambient.layers.enable(HANDLE_LAYER);
+    sun.layers.enable(HANDLE_LAYER);
+    this.scene.add(ambient, sun);
+    this.grid.add(lines(gridLines(true), this.gridCentre), lines(gridLines(false), this.gridRest));
     this.grid.position.y = -3;
     this.world.add(this.grid);
-    this.axes = new AxesHelper(1.5);
+    // x, y, z from the grid's corner, in the legend's colours
+    AXIS_COLORS.forEach((color, i) => {
+      const tip = [0, 0, 0, 0, 0, 0];
+      tip[3 + i] = 1.5;
+      this.axes.add(lines(new Float32Array(tip), new MeshBasicMaterial({ color })));
+    });
     this.axes.position.set(-9.5, -3, -9.5);
     this.world.add(this.axes);
 
@@ -397,34 +463,26 @@ export class SceneView {
     // Triangle, its barycentric sub-triangles and edge vectors.
     this.triMesh = triangleMesh(COLORS.triangle, 0.35);
     this.subTris = [triangleMesh(COLORS.alpha, 0.3), triangleMesh(COLORS.beta, 0.3), triangleMesh(COLORS.gamma, 0.3)];
-    this.e1Arrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, COLORS.triangle, 0.25, 0.12);
-    this.e2Arrow = new ArrowHelper(new Vector3(0, 1, 0), new Vector3(), 1, COLORS.triangle, 0.25, 0.12);
+    this.e1Arrow = arrow(new Vector3(1, 0, 0), 1, COLORS.triangle, 0.25, 0.12);
+    this.e2Arrow = arrow(new Vector3(0, 1, 0), 1, COLORS.triangle, 0.25, 0.12);
     this.triangleGroup.add(this.triMesh, ...this.subTris, this.e1Arrow, this.e2Arrow);
     this.world.add(this.triangleGroup);
 
     // Ray: solid ahead of e (two pieces, one drawn from e and one from the
     // primitive), dashed behind it (t < 0); d as an arrow from e.
-    this.rayMaterial = new LineBasicMaterial({ color: COLORS.ray });
-    this.rayBackMaterial = new LineDashedMaterial({
-      color: COLORS.ray,
-      dashSize: 0.25,
-      gapSize: 0.18,
-      transparent: true,
-      opacity: 0.6,
-    });
+    this.rayMaterial = new MeshBasicMaterial({ color: COLORS.ray });
+    this.rayBackMaterial = new MeshBasicMaterial({ color: COLORS.ray, transparent: true, opacity: 0.6 });
     this.rayNear = segment(this.rayMaterial);
     this.rayFar = segment(this.rayMaterial);
-    this.rayBack = segment(this.rayBackMaterial);
-    this.dArrow = new ArrowHelper(new Vector3(0, 0, -1), new Vector3(), 1, COLORS.handle, 0.3, 0.15);
+    this.rayBack = lines(new Float32Array(6 * DASHES), this.rayBackMaterial);
+    this.dArrow = arrow(new Vector3(0, 0, -1), 1, COLORS.handle, 0.3, 0.15);
     this.world.add(this.rayNear, this.rayFar, this.rayBack, this.dArrow);
 
     // Hit marks: sphere entry, sphere exit, triangle; a normal at each.
     const markGeo = new SphereGeometry(1, 16, 12);
     const markMat = new MeshBasicMaterial({ color: COLORS.hit });
     this.hitMarks = [0, 1, 2].map(() => new Mesh(markGeo, markMat));
-    this.normals = [0, 1, 2].map(
-      () => new ArrowHelper(new Vector3(0, 1, 0), new Vector3(), 0.9, COLORS.normal, 0.2, 0.1),
-    );
+    this.normals = [0, 1, 2].map(() => arrow(new Vector3(0, 1, 0), 0.9, COLORS.normal, 0.2, 0.1));
     for (let i = 0; i < 3; i++) this.world.add(this.hitMarks[i], this.normals[i]);
     shareBasicPrograms(this.world);
   }
@@ -434,8 +492,10 @@ export class SceneView {
     const ray = dark ? COLORS.rayDark : COLORS.ray;
     this.rayMaterial.color.setHex(ray);
     this.rayBackMaterial.color.setHex(ray);
-    const m = this.grid.material as LineBasicMaterial;
-    (m.color as Color).setHex(dark ? 0x555555 : 0xbbbbbb);
+    // GridHelper's vertex colours (0x888888 centre, 0xcccccc others) times the theme's tint, as it drew them
+    const tint = this.gridTint.setHex(dark ? 0x555555 : 0xbbbbbb);
+    this.gridCentre.color.setHex(0x888888).multiply(tint);
+    this.gridRest.color.setHex(0xcccccc).multiply(tint);
   }
 
   /**
@@ -790,7 +850,7 @@ export class SceneView {
       tmpP.x = e.x - back * d.x;
       tmpP.y = e.y - back * d.y;
       tmpP.z = e.z - back * d.z;
-      setSegment(this.rayBack, e, tmpP, e);
+      setDashes(this.rayBack, e, tmpP, e);
       this.dArrow.position.set(e.x, e.y, e.z);
       this.dArrow.setDirection(tmpB.set(d.x / len, d.y / len, d.z / len));
       const drawn = len * f.dScale;
@@ -886,8 +946,6 @@ export class SceneView {
     );
     this.axes.scale.setScalar(cell);
     this.axes.position.set(this.grid.position.x - 9.5 * cell, this.grid.position.y, this.grid.position.z - 9.5 * cell);
-    this.rayBackMaterial.dashSize = size / 48;
-    this.rayBackMaterial.gapSize = size / 70;
     // Hit marks: MARK_PX on screen; normals a fixed share of the view.
     const perPx = (2 * Math.tan((cam.fov * Math.PI) / 360)) / heightPx;
     for (let i = 0; i < 3; i++) {
@@ -1037,6 +1095,12 @@ export class SceneView {
     rc.position.copy(cam.position).sub(focus).divideScalar(unit);
     rc.quaternion.copy(cam.quaternion);
     rc.updateMatrixWorld();
+    rc.layers.set(0);
+    this.renderer.render(this.scene, rc);
+    // The handles on top of everything: over a cleared depth buffer, not with
+    // their depth test off (another pipeline for a software WebGL; see `lines`).
+    rc.layers.set(HANDLE_LAYER);
+    this.renderer.clearDepth();
     this.renderer.render(this.scene, rc);
   }
 

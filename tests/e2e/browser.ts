@@ -28,8 +28,11 @@ export async function openPage(
   url: string,
   width = 1280,
   height = 720,
+  /** Runs on the page before it loads (an init script, say). */
+  before?: (page: Page) => Promise<unknown>,
 ): Promise<{ page: Page; log: PageLog }> {
   const page = await browser.newPage({ viewport: { width, height } });
+  await before?.(page);
   const log: PageLog = { errors: [] };
   page.on('console', (m) => {
     if (m.type() === 'error') log.errors.push(m.text());

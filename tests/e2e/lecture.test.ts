@@ -159,25 +159,90 @@ describe('items 4 and 6: the deck', () => {
 });
 
 describe('item 6: a figure is quick to draw first', () => {
-  test("the deck's step figure compiles at most 5 shader programs; the whole page at most 6", async () => {
-    // A software WebGL (a deck's figure on a machine without a GPU, and CI's
-    // Chromium) compiles each program before the first frame shows. Unlit
-    // objects share programs (shareBasicPrograms) and transparent double-sided
-    // ones take one pass: 7 → 5 for this figure.
-    const programs = async (hash: string) => {
-      const { page } = await openPage(browser, base + hash);
-      const n = await page.evaluate(
-        () => (window as unknown as { raylab: { renderInfo(): { programs: number } } }).raylab.renderInfo().programs,
-      );
+  /**
+   * Counts, in the page, the shader programs created and the distinct
+   * pipelines its first frame draws with: program × primitive × blend, depth
+   * test, depth write and culling. A software WebGL (ANGLE on SwiftShader: a
+   * deck's figure on a machine without a GPU, and CI's Chromium) compiles a
+   * routine for each such pipeline while the first frame is drawn.
+   */
+  function countPipelines(): void {
+    const log = { programs: 0, states: new Set<string>(), frame: -1 };
+    (window as unknown as { pipelines: typeof log }).pipelines = log;
+    const ids = new WeakMap<WebGLProgram, number>();
+    for (const C of [WebGL2RenderingContext, WebGLRenderingContext]) {
+      const P = C.prototype as WebGL2RenderingContext;
+      const current = new WeakMap<object, number>();
+      const create = P.createProgram;
+      P.createProgram = function (this: WebGL2RenderingContext) {
+        const p = create.call(this)!;
+        ids.set(p, ++log.programs);
+        return p;
+      };
+      const use = P.useProgram;
+      P.useProgram = function (this: WebGL2RenderingContext, p: WebGLProgram | null) {
+        current.set(this, p ? (ids.get(p) ?? 0) : 0);
+        return use.call(this, p);
+      };
+      for (const name of ['drawArrays', 'drawElements'] as const) {
+        const draw = P[name] as (...a: unknown[]) => void;
+        (P as unknown as Record<string, unknown>)[name] = function (
+          this: WebGL2RenderingContext,
+          mode: number,
+          ...rest: unknown[]
+        ) {
+          // only the first frame's draws: every draw until the frame's task ends
+          if (log.frame < 0) {
+            log.frame = 0;
+            setTimeout(() => (log.frame = 1));
+          }
+          if (log.frame === 0)
+            log.states.add(
+              [
+                current.get(this),
+                mode,
+                this.isEnabled(this.BLEND),
+                this.getParameter(this.DEPTH_WRITEMASK),
+                this.isEnabled(this.DEPTH_TEST),
+                this.isEnabled(this.CULL_FACE),
+                this.getParameter(this.CULL_FACE_MODE),
+              ].join(),
+            );
+          return draw.call(this, mode, ...rest);
+        };
+      }
+    }
+  }
+
+  test("the deck's step figure: 2 shader programs and 3 pipelines in its first frame; the whole page at most 3 and 4", async () => {
+    // Unlit objects, lines among them, share one program (shareBasicPrograms,
+    // and lines drawn as LineSegments with a MeshBasicMaterial); the handles
+    // are drawn over a cleared depth buffer, not with their depth test off;
+    // transparent double-sided materials take one pass. Before: 5 programs and
+    // 7 pipelines for this figure (vertex-coloured, dashed and strip lines).
+    const count = async (hash: string) => {
+      const { page } = await openPage(browser, base + hash, 1280, 720, (p) => p.addInitScript(countPipelines));
+      const n = await page.evaluate(() => {
+        const w = window as unknown as {
+          raylab: { renderInfo(): { programs: number } };
+          pipelines: { programs: number; states: Set<string> };
+        };
+        return {
+          programs: w.raylab.renderInfo().programs,
+          created: w.pipelines.programs,
+          pipelines: w.pipelines.states.size,
+        };
+      });
       await page.close();
       return n;
     };
-    expect(
-      await programs(
-        '#e=0,0,5&d=0,0,-1&center=0,0,0&radius=1&a=2.5,-2.5,-2&b=4.5,-2.5,-2&c=2.5,-0.5,-2&view=sphere&step=6&embed=1',
-      ),
-    ).toBeLessThanOrEqual(5);
-    expect(await programs('')).toBeLessThanOrEqual(6);
+    const step = await count(
+      '#e=0,0,5&d=0,0,-1&center=0,0,0&radius=1&a=2.5,-2.5,-2&b=4.5,-2.5,-2&c=2.5,-0.5,-2&view=sphere&step=6&embed=1',
+    );
+    expect(step).toEqual({ programs: 2, created: 2, pipelines: 3 });
+    const whole = await count('');
+    expect(whole.programs).toBeLessThanOrEqual(3);
+    expect(whole.pipelines).toBeLessThanOrEqual(4);
   });
 });
 
