@@ -6,15 +6,36 @@
 // for a person to read against the budgets, on a quiet machine:
 //   first render ≤ 1.5 s from `vite preview` (median of three cold loads);
 //   scripting per pointer move ≤ 4 ms at the 95th percentile;
-//   no long task (> 50 ms) in 1,000 pointer moves.
+//   no long task (> 50 ms) in 1,000 pointer moves;
+//   the example deck from file:// (the single-file build), opened at its
+//   first figure's slide (#/1): that figure's first frame ≤ 1.5 s after
+//   navigation (issue 10, item 6), median of five, each in a fresh context of
+//   a browser already running, as when a lecturer opens the file; and, for
+//   comparison, each in a browser launched for it, whose own start-up pages
+//   share the machine's cores for its first seconds.
 // Writes bench-results/page.json.
 import { mkdirSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { preview } from 'vite';
 import type { Page } from 'playwright-core';
 import { handleScreen, launch, settle } from './browser';
 import { buildOnce } from './build-once';
 
-const BUDGET = { firstRenderMs: 1500, scriptingPerMoveP95Ms: 4, longTasks: 0 };
+const BUDGET = { firstRenderMs: 1500, scriptingPerMoveP95Ms: 4, longTasks: 0, deckFirstFigureMs: 1500 };
+const DECK = 'file://' + resolve('dist-single/deck.html') + '#/1';
+
+/** The deck's first figure: ms from navigation to its first frame (deck.ts's own record). */
+async function deckFirstFigure(page: Page): Promise<number> {
+  await page.goto(DECK);
+  await page.waitForFunction(
+    () => (window as unknown as { deckFigures?: { states(): string[] } }).deckFigures?.states()[0] === 'ready',
+    null,
+    { timeout: 60_000 },
+  );
+  return page.evaluate(
+    () => (window as unknown as { deckFigures: { times: { ready: number }[] } }).deckFigures.times[0].ready,
+  );
+}
 
 const q = (xs: number[], f: number) => [...xs].sort((a, b) => a - b)[Math.floor(f * (xs.length - 1))] ?? NaN;
 const ready = (page: Page) =>
@@ -40,6 +61,27 @@ async function main(): Promise<void> {
       await page.close();
     }
     record.firstRenderMs = q(times, 0.5);
+
+    // The deck from file://: a new tab in five fresh contexts of this browser
+    // (running, idle a while), then five browsers launched for it.
+    await new Promise((r) => setTimeout(r, 3000));
+    const warm: number[] = [];
+    for (let i = 0; i < 5; i++) {
+      // a context with a tab open a while (a new context's first tab brings up its own processes)
+      const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+      await (await ctx.newPage()).goto('about:blank');
+      await new Promise((r) => setTimeout(r, 1500));
+      warm.push(await deckFirstFigure(await ctx.newPage()));
+      await ctx.close();
+    }
+    record.deckFirstFigureMs = q(warm, 0.5);
+    const cold: number[] = [];
+    for (let i = 0; i < 5; i++) {
+      const b = await launch();
+      cold.push(await deckFirstFigure(await b.newPage({ viewport: { width: 1280, height: 720 } })));
+      await b.close();
+    }
+    record.deckFirstFigureFreshBrowserMs = q(cold, 0.5);
 
     // Scripting per pointer move, and long tasks, over drags of four handles.
     const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
@@ -102,6 +144,12 @@ async function main(): Promise<void> {
     console.log(`${name.padEnd(36)}${value.padStart(12)}   ${budget}`);
   console.log('page benchmark (headless Chromium, software WebGL; a shared machine makes these noisy)');
   row('first render (median of 3)', `${record.firstRenderMs.toFixed(0)} ms`, `budget ${BUDGET.firstRenderMs} ms`);
+  row(
+    'deck from file://, first figure (median of 5)',
+    `${record.deckFirstFigureMs.toFixed(0)} ms`,
+    `budget ${BUDGET.deckFirstFigureMs} ms`,
+  );
+  row('  … in a browser launched for it', `${record.deckFirstFigureFreshBrowserMs.toFixed(0)} ms`, '');
   row('per frame, p50', `${record.frameP50Ms.toFixed(2)} ms`, '');
   row('per frame, p95', `${record.frameP95Ms.toFixed(2)} ms`, '');
   row('pointermove handler, p95', `${record.pointerMoveHandlerP95Ms.toFixed(3)} ms`, '');
