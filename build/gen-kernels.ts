@@ -4,8 +4,9 @@
 // writes, per template, the float64 module (the template with the markers
 // folded away) and the float32 module (the same code with every float
 // operation rounded by Math.fround, as a shader computes). Run it with
-// `npm run gen:kernels`; tests/math/generated.test.ts fails when a committed
-// output is stale.
+// `npm run gen:kernels` (npm install runs it too: the outputs are not
+// committed, the templates are their source); tests/math/generated.test.ts
+// fails when an output on disk is stale.
 //
 // What float32 rounds: every read of the input arrays (the kernel's first two
 // parameters) and the result of every +, −, ×, ÷ and Math.sqrt. Exact
@@ -389,9 +390,10 @@ function emit(templatePath: string, f64Path: string, precision: Precision): stri
   const text = readFileSync(join(ROOT, templatePath), 'utf8');
   const em = new Emitter(templatePath, text, precision);
   const f32 = precision === 'float32';
-  const header = `// GENERATED from ${templatePath} by build/gen-kernels.ts (npm run gen:kernels):
-// do not edit; change the template. tests/math/generated.test.ts fails when
-// this file is stale.
+  const header = `// GENERATED from ${templatePath} by build/gen-kernels.ts (npm install runs it;
+// npm run gen:kernels after a template changes). Not committed (.gitignore): do
+// not edit; change the template. tests/math/generated.test.ts fails when this
+// file is stale.
 `;
   const stmts = em.sf.statements;
   const first = stmts[0];

@@ -13,7 +13,15 @@
 // calling its method through a parameter is one call site seeing several
 // functions, which V8 will not inline (measured 2.4× slower for spheres).
 
-import { DEFAULT_PRECISION, DEFAULT_SPHERE_METHOD, DEFAULT_TRIANGLE_METHOD, kernelOf } from './registry';
+import {
+  DEFAULT_PRECISION,
+  DEFAULT_SPHERE_METHOD,
+  DEFAULT_TRIANGLE_METHOD,
+  kernelOf,
+  type Kind,
+  type SphereKernel,
+  type TriangleKernel,
+} from './registry';
 import { resolveMaxUlps } from './robust';
 import type { SphereMethod, TriangleMethod, TraceOptions } from './types';
 import { resolveRange } from './validate';
@@ -39,6 +47,31 @@ function inRange(options: TraceOptions, out: Float64Array, n: number): boolean {
   return false;
 }
 
+/**
+ * What both primitives' batches share: the method, precision and maxUlps
+ * checked (a RangeError for a wrong one), the count of pairs the arrays hold
+ * (`stride` numbers a primitive), and the range; then the kernel, or every ray
+ * a miss for a bad range.
+ */
+function run(
+  kind: Kind,
+  method: SphereMethod | TriangleMethod,
+  rays: Float64Array,
+  prims: Float64Array,
+  stride: number,
+  out: Float64Array,
+  options: TraceOptions,
+  cull: boolean,
+): number {
+  const maxUlps = resolveMaxUlps(options.maxUlps);
+  const kernel = kernelOf(kind, method, options.precision ?? DEFAULT_PRECISION, true);
+  const n = Math.min(Math.floor(rays.length / 6), Math.floor(prims.length / stride), out.length);
+  if (!inRange(options, out, n)) return 0;
+  return kind === 'sphere'
+    ? (kernel as SphereKernel)(rays, prims, out, n, range[0], range[1], undefined, maxUlps)
+    : (kernel as TriangleKernel)(rays, prims, out, n, range[0], range[1], cull, undefined, maxUlps);
+}
+
 /** Nearest t per ray–sphere pair into out (+Infinity for a miss); returns the hit count. */
 export function intersectSpheres(
   rays: Float64Array,
@@ -46,11 +79,7 @@ export function intersectSpheres(
   out: Float64Array,
   options: SphereBatchOptions = {},
 ): number {
-  const method = options.method ?? DEFAULT_SPHERE_METHOD;
-  const maxUlps = resolveMaxUlps(options.maxUlps);
-  const kernel = kernelOf('sphere', method, options.precision ?? DEFAULT_PRECISION, true);
-  const n = Math.min(Math.floor(rays.length / 6), Math.floor(spheres.length / 4), out.length);
-  return inRange(options, out, n) ? kernel(rays, spheres, out, n, range[0], range[1], undefined, maxUlps) : 0;
+  return run('sphere', options.method ?? DEFAULT_SPHERE_METHOD, rays, spheres, 4, out, options, false);
 }
 
 /** t per ray–triangle pair into out (+Infinity for a miss); returns the hit count. */
@@ -60,10 +89,6 @@ export function intersectTriangles(
   out: Float64Array,
   options: TriangleBatchOptions = {},
 ): number {
-  const method = options.method ?? DEFAULT_TRIANGLE_METHOD;
-  const maxUlps = resolveMaxUlps(options.maxUlps);
-  const kernel = kernelOf('triangle', method, options.precision ?? DEFAULT_PRECISION, true);
-  const n = Math.min(Math.floor(rays.length / 6), Math.floor(triangles.length / 9), out.length);
   const cull = options.cullBackfaces === true;
-  return inRange(options, out, n) ? kernel(rays, triangles, out, n, range[0], range[1], cull, undefined, maxUlps) : 0;
+  return run('triangle', options.method ?? DEFAULT_TRIANGLE_METHOD, rays, triangles, 9, out, options, cull);
 }

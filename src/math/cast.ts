@@ -169,6 +169,15 @@ function checkMethods(sphereMethod: string, triangleMethod: string, precision: s
   return kernelOf('triangle', triangleMethod, precision, true);
 }
 
+/** Per ray, primitive `index`'s t where it is nearer than the nearest so far (ties keep the lower index). */
+function keepNearer(tk: Float64Array, t: Float64Array, prim: Int32Array, n: number, index: number): void {
+  for (let k = 0; k < n; k++)
+    if (tk[k] < t[k]) {
+      t[k] = tk[k];
+      prim[k] = index;
+    }
+}
+
 /**
  * Casts each ray (ox, oy, oz, dx, dy, dz) against every sphere and triangle of
  * the scene; writes the nearest hit to `hits` and returns how many rays hit.
@@ -211,12 +220,7 @@ export function castRays(rays: Float64Array, scene: CastScene, hits: CastHits, o
   sphereOptions.tMax = options.tMax;
   for (let q = 0; q < nS; q++) {
     const copy = layOut(scene.spheres, q, 4, n, s.sphereCopies, s.sphereCopied);
-    if (intersectSpheres(rays, copy, tk, sphereOptions) === 0) continue;
-    for (let k = 0; k < n; k++)
-      if (tk[k] < t[k]) {
-        t[k] = tk[k];
-        prim[k] = q;
-      }
+    if (intersectSpheres(rays, copy, tk, sphereOptions) > 0) keepNearer(tk, t, prim, n, q);
   }
   triangleOptions.method = triangleMethod;
   triangleOptions.precision = precision;
@@ -225,12 +229,7 @@ export function castRays(rays: Float64Array, scene: CastScene, hits: CastHits, o
   triangleOptions.cullBackfaces = options.cullBackfaces === true;
   for (let q = 0; q < nT; q++) {
     const copy = layOut(scene.triangles, q, 9, n, s.triangleCopies, s.triangleCopied);
-    if (intersectTriangles(rays, copy, tk, triangleOptions) === 0) continue;
-    for (let k = 0; k < n; k++)
-      if (tk[k] < t[k]) {
-        t[k] = tk[k];
-        prim[k] = nS + q;
-      }
+    if (intersectTriangles(rays, copy, tk, triangleOptions) > 0) keepNearer(tk, t, prim, n, nS + q);
   }
 
   let count = 0;

@@ -15,6 +15,8 @@ export type {
   TriangleOptions,
   SphereTrace,
   TriangleTrace,
+  TraceResult,
+  ShirleyEntries,
   SphereSteps,
   RobustTier,
   TriangleSteps,

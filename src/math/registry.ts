@@ -126,6 +126,7 @@ const list = (xs: readonly string[]) => xs.join(', ');
  */
 export function kernelOf(kind: 'sphere', method: string, precision: string, batch: boolean): SphereKernel;
 export function kernelOf(kind: 'triangle', method: string, precision: string, batch: boolean): TriangleKernel;
+export function kernelOf(kind: Kind, method: string, precision: string, batch: boolean): SphereKernel | TriangleKernel;
 export function kernelOf(kind: Kind, method: string, precision: string, batch: boolean): SphereKernel | TriangleKernel {
   const info = infoOf(kind, method);
   if (info === undefined || (batch && !info.batch)) {

@@ -13,6 +13,7 @@ import {
   methodsOf,
   SPHERE_REGISTRY,
   TRIANGLE_REGISTRY,
+  type Kind,
   type SphereKernel,
   type TriangleKernel,
 } from './registry';
@@ -24,6 +25,7 @@ import type {
   SphereMethod,
   SphereOptions,
   SphereTrace,
+  TraceOptions,
   Triangle,
   TriangleMethod,
   TriangleOptions,
@@ -81,6 +83,13 @@ export function createSphereTrace(): SphereTrace {
     t: NaN,
     root: -1,
     originInside: false,
+    ...blankResult(),
+  };
+}
+
+/** What both blank traces end with: no point, normal, reason, tier or bound. */
+function blankResult() {
+  return {
     point: nanVec(),
     normal: nanVec(),
     invalid: undefined,
@@ -117,12 +126,7 @@ export function createTriangleTrace(): TriangleTrace {
     k: NaN,
     l: NaN,
     M: NaN,
-    point: nanVec(),
-    normal: nanVec(),
-    invalid: undefined,
-    decidedBy: undefined,
-    tBound: NaN,
-    tBoundUlps: NaN,
+    ...blankResult(),
   };
 }
 
@@ -148,6 +152,27 @@ function resetSphere(out: SphereTrace, method: SphereMethod, precision: Precisio
   return resetCommon(out);
 }
 
+/** A trace's method, precision and maxUlps, as checkedKernel resolved them (module scratch: nothing allocated per trace). */
+const CHECKED = { method: '', precision: DEFAULT_PRECISION as Precision, maxUlps: 0 };
+
+/**
+ * The kernel a trace runs, its options resolved into CHECKED (defaults: stable
+ * or watertight, float64, maxUlps 4). An unknown method or precision, one the
+ * method does not exist in (robust or exact in float32), or a wrong maxUlps:
+ * a RangeError.
+ */
+function checkedKernel(kind: 'sphere', options: SphereOptions): SphereKernel;
+function checkedKernel(kind: 'triangle', options: TriangleOptions): TriangleKernel;
+function checkedKernel(kind: Kind, options: SphereOptions | TriangleOptions): SphereKernel | TriangleKernel {
+  const method = options.method ?? (kind === 'sphere' ? DEFAULT_SPHERE_METHOD : DEFAULT_TRIANGLE_METHOD);
+  const precision = options.precision ?? DEFAULT_PRECISION;
+  CHECKED.maxUlps = resolveMaxUlps(options.maxUlps);
+  const core = kernelOf(kind, method, precision, false);
+  CHECKED.method = method;
+  CHECKED.precision = precision;
+  return core;
+}
+
 /**
  * Why the packed ray and sphere (RAY, PRIM) cannot be traced with this method
  * and precision, or undefined. Methods with exact verdicts (robust falls back
@@ -168,39 +193,20 @@ function sphereWhy(exactVerdicts: boolean, f32: boolean): string | undefined {
  * one the method does not exist in, throws a RangeError (registry.ts).
  */
 export function traceSphere(ray: Ray, sphere: Sphere, options: SphereOptions = {}, out?: SphereTrace): SphereTrace {
-  const method = options.method ?? DEFAULT_SPHERE_METHOD;
-  const precision = options.precision ?? DEFAULT_PRECISION;
-  const maxUlps = resolveMaxUlps(options.maxUlps);
-  // An unknown method or precision, or robust/exact in float32: a RangeError.
-  const core = kernelOf('sphere', method, precision, false);
-  const trace = resetSphere(out ?? createSphereTrace(), method, precision);
-  const e = ray.origin,
-    d = ray.direction,
-    c = sphere.center,
+  const core = checkedKernel('sphere', options);
+  const { method, precision, maxUlps } = CHECKED;
+  const trace = resetSphere(out ?? createSphereTrace(), method as SphereMethod, precision);
+  const c = sphere.center,
     R = sphere.radius;
-  put(RAY, 0, e);
-  put(RAY, 3, d);
   put(PRIM, 0, c);
   PRIM[3] = R;
-  trace.invalid = resolveRange(options.tMin, options.tMax, range)
-    ? sphereWhy(infoOf('sphere', method)!.exactVerdicts, precision === 'float32')
-    : REASONS[BAD_RANGE];
+  trace.invalid = whyNot('sphere', ray, method, precision, options);
   if (trace.invalid !== undefined) return trace;
   core(RAY, PRIM, T, 1, range[0], range[1], trace, maxUlps);
-  const t = T[0];
   trace.originInside = trace.C < 0;
-  if (t === Infinity) {
-    trace.tBound = NaN;
-    return trace;
-  }
-  trace.hit = true;
-  trace.t = t;
-  trace.tBoundUlps = trace.tBound / ulpOf(t);
-  trace.root = t === trace.t0 ? 0 : 1;
+  if (!recordHit(trace, ray)) return trace;
+  trace.root = trace.t === trace.t0 ? 0 : 1;
   const p = trace.point;
-  p.x = e.x + t * d.x;
-  p.y = e.y + t * d.y;
-  p.z = e.z + t * d.z;
   // Unit outward normal n = (p − c)/R.
   trace.normal.x = (p.x - c.x) / R;
   trace.normal.y = (p.y - c.y) / R;
@@ -246,24 +252,16 @@ export function traceTriangle(
   options: TriangleOptions = {},
   out?: TriangleTrace,
 ): TriangleTrace {
-  const method = options.method ?? DEFAULT_TRIANGLE_METHOD;
-  const precision = options.precision ?? DEFAULT_PRECISION;
-  const maxUlps = resolveMaxUlps(options.maxUlps);
-  const core = kernelOf('triangle', method, precision, false);
-  const trace = resetTriangle(out ?? createTriangleTrace(), method, precision);
-  const e = ray.origin,
-    d = ray.direction,
-    a = triangle.a,
+  const core = checkedKernel('triangle', options);
+  const { method, precision, maxUlps } = CHECKED;
+  const trace = resetTriangle(out ?? createTriangleTrace(), method as TriangleMethod, precision);
+  const a = triangle.a,
     b = triangle.b,
     c = triangle.c;
-  put(RAY, 0, e);
-  put(RAY, 3, d);
   put(PRIM, 0, a);
   put(PRIM, 3, b);
   put(PRIM, 6, c);
-  trace.invalid = resolveRange(options.tMin, options.tMax, range)
-    ? triangleWhy(infoOf('triangle', method)!.exactVerdicts, precision === 'float32')
-    : REASONS[BAD_RANGE];
+  trace.invalid = whyNot('triangle', ray, method, precision, options);
   if (trace.invalid !== undefined) return trace;
   // Geometric unit normal of the front face, (b − a) × (c − a) normalised.
   const e1x = b.x - a.x,
@@ -282,16 +280,41 @@ export function traceTriangle(
   trace.normal.y = ny / nl;
   trace.normal.z = nz / nl;
   core(RAY, PRIM, T, 1, range[0], range[1], options.cullBackfaces === true, trace, maxUlps);
+  recordHit(trace, ray);
+  return trace;
+}
+
+/**
+ * Packs the ray into RAY and says why the packed input (the primitive already
+ * in PRIM) cannot be traced with this method and precision: a bad range
+ * first, then the input. undefined when it can; the range is then in `range`.
+ */
+function whyNot(kind: Kind, ray: Ray, method: string, precision: Precision, options: TraceOptions): string | undefined {
+  put(RAY, 0, ray.origin);
+  put(RAY, 3, ray.direction);
+  if (!resolveRange(options.tMin, options.tMax, range)) return REASONS[BAD_RANGE];
+  const exactVerdicts = infoOf(kind, method)!.exactVerdicts,
+    f32 = precision === 'float32';
+  return kind === 'sphere' ? sphereWhy(exactVerdicts, f32) : triangleWhy(exactVerdicts, f32);
+}
+
+/**
+ * The kernel's T[0] into the trace: false for a miss (no bound), else the hit,
+ * its t, the bound in ulps of t and the point e + t·d.
+ */
+function recordHit(trace: SphereTrace | TriangleTrace, ray: Ray): boolean {
   const t = T[0];
   if (t === Infinity) {
     trace.tBound = NaN;
-    return trace;
+    return false;
   }
+  const e = ray.origin,
+    d = ray.direction;
   trace.hit = true;
   trace.t = t;
   trace.tBoundUlps = trace.tBound / ulpOf(t);
   trace.point.x = e.x + t * d.x;
   trace.point.y = e.y + t * d.y;
   trace.point.z = e.z + t * d.z;
-  return trace;
+  return true;
 }

@@ -52,10 +52,72 @@ export interface TriangleOptions extends TraceOptions {
 /** Which of robust's tiers decided (robust only; undefined for the other methods). */
 export type RobustTier = 'double' | 'double-double' | 'exact';
 
+/** What every trace reports beside its method's own numbers. */
+export interface TraceResult {
+  /** True iff the ray hits in [tMin, tMax]. */
+  hit: boolean;
+  /** The hit's t (the nearest root in [tMin, tMax] for a sphere), else NaN. */
+  t: number;
+  /** e + t·d (NaN coordinates on a miss). */
+  point: Vec3;
+  /**
+   * The unit normal. Sphere: (p − c)/R, outward (NaN coordinates on a miss).
+   * Triangle: (b − a) × (c − a)/|…|, towards the viewer of the front face.
+   */
+  normal: Vec3;
+  /** Why the input could not be traced; undefined for valid input. */
+  invalid: string | undefined;
+  /** robust: tBound in ulps of t (E divided by the spacing of the doubles above |t|); NaN for other methods and misses. */
+  tBoundUlps: number;
+}
+
 /** Everything one ray–sphere test computed, as the method evaluated it. */
-export interface SphereTrace {
+export interface SphereTrace extends SphereSteps, TraceResult {
   method: SphereMethod;
   precision: Precision;
+  /** Which root is t: 0 for t0, 1 for t1, -1 for none. */
+  root: -1 | 0 | 1;
+  /** C < 0 as evaluated: the origin is inside the sphere. */
+  originInside: boolean;
+  /** robust: the tier that decided (double: stable's certified verdict and t; double-double: a certified Newton step; exact). */
+  decidedBy: RobustTier | undefined;
+  /** robust: the certified bound E of the hit, |t − t_exact| ≤ E (t_exact the exact root); NaN for other methods and misses. */
+  tBound: number;
+}
+
+/**
+ * Shirley's Cramer entries (Shirley & Marschner, Fundamentals of Computer Graphics): a … l
+ * of the 3 × 3 system and its determinant M; NaN for the methods that do not
+ * form them.
+ */
+export interface ShirleyEntries {
+  a: number;
+  b: number;
+  c: number;
+  d: number;
+  e: number;
+  f: number;
+  g: number;
+  h: number;
+  i: number;
+  j: number;
+  k: number;
+  l: number;
+  M: number;
+}
+
+/** Everything one ray–triangle test computed, as the method evaluated it (Shirley's entries for cramer). */
+export interface TriangleTrace extends TriangleSteps, TraceResult {
+  method: TriangleMethod;
+  precision: Precision;
+  /** robust: the tier that decided (double: certified edge signs and t; double-double: a certified compensated t; exact). */
+  decidedBy: RobustTier | undefined;
+  /** robust: the certified bound E of the hit, |t − t_exact| ≤ E; NaN for other methods and misses. */
+  tBound: number;
+}
+
+/** Intermediates a sphere method writes when given them (the page's numbers). */
+export interface SphereSteps {
   /** A = d·d. */
   A: number;
   /** B = 2 d·(e − c). */
@@ -70,35 +132,13 @@ export interface SphereTrace {
   t1: number;
   /** The perpendicular distance |l| from the centre to the ray's line (stable and exact); NaN otherwise. */
   perpDistance: number;
-  /** True iff a root lies in [tMin, tMax]. */
-  hit: boolean;
-  /** The nearest root in [tMin, tMax], else NaN. */
-  t: number;
-  /** Which root is t: 0 for t0, 1 for t1, -1 for none. */
-  root: -1 | 0 | 1;
-  /** C < 0 as evaluated: the origin is inside the sphere. */
-  originInside: boolean;
-  /** e + t·d (NaN coordinates on a miss). */
-  point: Vec3;
-  /** (p − c)/R, unit and outward (NaN coordinates on a miss). */
-  normal: Vec3;
-  /** Why the input could not be traced; undefined for valid input. */
-  invalid: string | undefined;
-  /** robust: the tier that decided (double: stable's certified verdict and t; double-double: a certified Newton step; exact). */
-  decidedBy: RobustTier | undefined;
-  /** robust: the certified bound E of the hit, |t − t_exact| ≤ E (t_exact the exact root); NaN for other methods and misses. */
-  tBound: number;
-  /** robust: tBound in ulps of t (E divided by the spacing of the doubles above |t|); NaN for other methods and misses. */
-  tBoundUlps: number;
+  decidedBy?: RobustTier;
+  /** robust: the certified bound of the hit's t (NaN on a miss). */
+  tBound?: number;
 }
 
-/** Everything one ray–triangle test computed, as the method evaluated it. */
-export interface TriangleTrace {
-  method: TriangleMethod;
-  precision: Precision;
-  hit: boolean;
-  /** tPlane when the ray hits inside [tMin, tMax], else NaN. */
-  t: number;
+/** Intermediates a triangle method writes when given them. */
+export interface TriangleSteps extends ShirleyEntries {
   /** Barycentric weight of b (kept on a miss). */
   beta: number;
   /** Barycentric weight of c (kept on a miss). */
@@ -117,70 +157,6 @@ export interface TriangleTrace {
   frontFace: boolean;
   /** The hit was rejected only because cullBackfaces rejected the back face. */
   culled: boolean;
-  /** Shirley's entries (method cramer; NaN for the others). */
-  a: number;
-  b: number;
-  c: number;
-  d: number;
-  e: number;
-  f: number;
-  g: number;
-  h: number;
-  i: number;
-  j: number;
-  k: number;
-  l: number;
-  M: number;
-  /** e + t·d (NaN coordinates on a miss). */
-  point: Vec3;
-  /** Unit geometric normal (b − a) × (c − a)/|…|: towards the viewer of the front face. */
-  normal: Vec3;
-  /** Why the input could not be traced; undefined for valid input. */
-  invalid: string | undefined;
-  /** robust: the tier that decided (double: certified edge signs and t; double-double: a certified compensated t; exact). */
-  decidedBy: RobustTier | undefined;
-  /** robust: the certified bound E of the hit, |t − t_exact| ≤ E; NaN for other methods and misses. */
-  tBound: number;
-  /** robust: tBound in ulps of t; NaN for other methods and misses. */
-  tBoundUlps: number;
-}
-
-/** Intermediates a sphere method writes when given them (the page's numbers). */
-export interface SphereSteps {
-  A: number;
-  B: number;
-  C: number;
-  discriminant: number;
-  t0: number;
-  t1: number;
-  perpDistance: number;
-  decidedBy?: RobustTier;
-  /** robust: the certified bound of the hit's t (NaN on a miss). */
-  tBound?: number;
-}
-
-/** Intermediates a triangle method writes when given them. */
-export interface TriangleSteps {
-  beta: number;
-  gamma: number;
-  alpha: number;
-  tPlane: number;
-  det: number;
-  frontFace: boolean;
-  culled: boolean;
-  a: number;
-  b: number;
-  c: number;
-  d: number;
-  e: number;
-  f: number;
-  g: number;
-  h: number;
-  i: number;
-  j: number;
-  k: number;
-  l: number;
-  M: number;
   decidedBy?: RobustTier;
   /** robust: the certified bound of the hit's t (NaN on a miss). */
   tBound?: number;

@@ -1,7 +1,9 @@
 // The float64 and float32 kernels are generated from one template per
-// primitive (build/kernels/, build/gen-kernels.ts): the committed modules are
-// what the generator writes today, so no one edits a generated file or a
-// template without the other following.
+// primitive (build/kernels/, build/gen-kernels.ts). The modules are written at
+// install (npm install's postinstall) and are not committed; this test fails
+// when the ones on disk are not what the generator writes from today's
+// templates (a template edited without npm run gen:kernels, or an output
+// edited by hand).
 import { readFileSync } from 'node:fs';
 import { expect, test } from 'vitest';
 import { generate } from '../../build/gen-kernels';
