@@ -57,8 +57,9 @@ export const COLORS = {
   handle: 0xcc79a7,
 };
 
-/** The axes x, y, z: the legend's colours (style.css .axis-x, .axis-y, .axis-z). */
+/** The axes x, y, z: the legend's colours (style.css .axis-x, .axis-y, .axis-z), lighter in the dark theme. */
 const AXIS_COLORS = [0xd62020, 0x1f9e1f, 0x2050e0];
+const AXIS_COLORS_DARK = [0xff6b6b, 0x4cd964, 0x6ea0ff];
 
 /** The views drawn into the canvas: the main one, and the inset around e (regime far). */
 export const MAIN = 0;
@@ -319,6 +320,7 @@ export class SceneView {
   private readonly gridRest = new MeshBasicMaterial();
   private readonly grid = new Group();
   private readonly axes = new Group();
+  private readonly axisMaterials: MeshBasicMaterial[] = [];
   private readonly insetFrame: HTMLElement;
   private readonly insetCaption: HTMLElement;
   private readonly mainCaption: HTMLElement;
@@ -430,7 +432,9 @@ export class SceneView {
     AXIS_COLORS.forEach((color, i) => {
       const tip = [0, 0, 0, 0, 0, 0];
       tip[3 + i] = 1.5;
-      this.axes.add(lines(new Float32Array(tip), new MeshBasicMaterial({ color })));
+      const m = new MeshBasicMaterial({ color });
+      this.axisMaterials.push(m);
+      this.axes.add(lines(new Float32Array(tip), m));
     });
     this.axes.position.set(-9.5, -3, -9.5);
     this.world.add(this.axes);
@@ -496,6 +500,8 @@ export class SceneView {
     const tint = this.gridTint.setHex(dark ? 0x555555 : 0xbbbbbb);
     this.gridCentre.color.setHex(0x888888).multiply(tint);
     this.gridRest.color.setHex(0xcccccc).multiply(tint);
+    const axes = dark ? AXIS_COLORS_DARK : AXIS_COLORS;
+    this.axisMaterials.forEach((m, i) => m.color.setHex(axes[i]));
   }
 
   /**
