@@ -24,7 +24,9 @@ function batch(ray: number[], sphere: number[], options: SphereBatchOptions): nu
   return [...out];
 }
 
-const sphereBatch = batchCombinations('sphere').map((c) => [c.method, c.precision] as const);
+const sphereBatch = batchCombinations('sphere').map(
+  (c) => [c.method as SphereBatchOptions['method'], c.precision] as const,
+);
 
 // e = (0, 0, 5), d = (0, 0, −1) against the unit sphere at the origin: A = 1,
 // B = −10, C = 24, B² − 4AC = 4, roots 4 and 6 — exact in float32 and float64.
