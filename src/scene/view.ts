@@ -95,10 +95,12 @@ const FILL = 0.78;
  * Lines share the unlit meshes' material type. A software WebGL (SwiftShader:
  * a deck's figure on a machine without a GPU, CI's Chromium) compiles a
  * pipeline for each distinct program × primitive × depth, cull and blend setup
- * the first frame draws, at some 60 ms each. Drawn with three.js's line
- * materials, vertex colours and dashes, and as line strips, the step figure's
- * first frame had 7 of them; every line here is a LineSegments with a
- * MeshBasicMaterial, which the meshes' program draws as well.
+ * the first frame draws, at tens of ms each (measured by skipping draws in the
+ * page: without the 4 line pipelines the first frame's GPU work fell from ~670
+ * to ~440 ms). Drawn with three.js's line materials, vertex colours and
+ * dashes, and as line strips, the step figure's first frame had 7 of them;
+ * every line here is a LineSegments with a MeshBasicMaterial, which the
+ * meshes' program draws as well.
  */
 function lines(positions: Float32Array, material: MeshBasicMaterial): LineSegments {
   const g = new BufferGeometry();
@@ -1105,9 +1107,12 @@ export class SceneView {
     this.renderer.render(this.scene, rc);
     // The handles on top of everything: over a cleared depth buffer, not with
     // their depth test off (another pipeline for a software WebGL; see `lines`).
+    // The first render has just updated every world matrix; nothing moved since.
     rc.layers.set(HANDLE_LAYER);
     this.renderer.clearDepth();
+    this.scene.matrixWorldAutoUpdate = false;
     this.renderer.render(this.scene, rc);
+    this.scene.matrixWorldAutoUpdate = true;
   }
 
   /** Lays out the labels, the captions' and legend's obstacles, and the connector between the views. */
