@@ -6,8 +6,9 @@
 // roundings; Pharr, Jakob and Humphreys, pbrt-v4 §6.8). The kernel runs in
 // blocks (as the kernels issue's fast stable does): a branch-free,
 // division-free pass drops the lines that certainly pass outside (|A·f −
-// h·d| > A·(R + PERP_V·|f|)), then the survivors, mostly hits, are decided
-// one by one. Tiers:
+// h·d| > A·(R + PERP_V·|f|)), a second, also branch-free, certifies the
+// survivors' front roots in tier 1, and the rest are decided one by one.
+// Tiers:
 //
 // 1. double, stable's arithmetic (sphere.ts). The line's verdict is certain
 //    when |R − |l̂|| > ε_l (PERP_F, PERP_L below). For a root t̂ of stable's the
@@ -646,6 +647,7 @@ const PERP_V_CHEAP = PERP_V * (1 + gamma(4)) * 0.5;
 /** Rays per block: the filter's survivors are listed, then decided one by one. */
 const BLOCK = 256;
 const SURVIVORS = new Int32Array(BLOCK);
+const SLOW = new Int32Array(BLOCK);
 /** The kernel's parameters for sphereOne: [tMin, tMax, acceptance factor] (doubles passed as arguments would be boxed). */
 const PARAMS = new Float64Array(4);
 
@@ -663,6 +665,9 @@ export function sphereRobust(
   PARAMS[1] = tMax;
   PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
   PARAMS[3] = maxUlps < COMPENSATE_BELOW ? 1 : 0;
+  const accept = PARAMS[2],
+    compensate = PARAMS[3] === 1,
+    pEps = compensate ? P_EPS : P_EPS_RAW;
   // A trace (steps) runs the full path, the filter skipped.
   const all = s !== undefined ? 1 : 0;
   let hits = 0;
@@ -691,10 +696,141 @@ export function sphereRobust(
       SURVIVORS[count] = k;
       count += bit(!(Q * V_MISS_SCALE > reach * reach)) | all;
     }
-    // Pass 2: the survivors, where branches predict well (most are hits).
-    for (let c = 0; c < count; c++) hits += sphereOne(rays, spheres, out, SURVIVORS[c], s);
+    // A trace: sphereOne on every ray (it fills the steps).
+    if (all === 1) {
+      for (let c = 0; c < count; c++) hits += sphereOne(rays, spheres, out, SURVIVORS[c], s);
+      continue;
+    }
+    // Pass 2, without a branch: tier 1 on the survivors' front root (ĥ < 0, stable's
+    // C/q), every value as sphereOne computes it, so a ray certified here has the t
+    // sphereOne gives it (robust-certificates.test.ts holds the two together at the
+    // acceptance threshold). The rest (not tame, near tangency, a miss, the origin
+    // inside or past the sphere, a bound too wide) go on to sphereOne, which
+    // overwrites out[k]. A branch per survivor cost more than the arithmetic it
+    // saves (the benchmark's scene, maxUlps 64: robust/stable 0.42 with sphereOne
+    // per survivor, 0.46 with this pass taking a branch, 0.51–0.54 without).
+    let slow = 0;
+    for (let c = 0; c < count; c++) {
+      const k = SURVIVORS[c];
+      const i = 6 * k,
+        j = 4 * k;
+      const dx = rays[i + 3],
+        dy = rays[i + 4],
+        dz = rays[i + 5];
+      const r = spheres[j + 3];
+      const fx = rays[i] - spheres[j],
+        fy = rays[i + 1] - spheres[j + 1],
+        fz = rays[i + 2] - spheres[j + 2];
+      const A = dx * dx + dy * dy + dz * dz;
+      const h = dx * fx + dy * fy + dz * fz;
+      const ff = fx * fx + fy * fy + fz * fz;
+      const rr = r * r;
+      const tame =
+        bit(A > TAME_LO) & bit(A < TAME_HI) & bit(ff < TAME_HI) & bit(rr > TAME_LO) & bit(rr < TAME_HI) & bit(r > 0);
+      const kk = h / A;
+      const lx = fx - kk * dx,
+        ly = fy - kk * dy,
+        lz = fz - kk * dz;
+      const l = Math.sqrt(lx * lx + ly * ly + lz * lz);
+      const el = PERP_F_CHEAP * (ff + 1) + PERP_L * l;
+      const discQ = A * (r - l) * (r + l);
+      const sq = Math.sqrt(discQ);
+      const q = sq - h;
+      const C = ff - rr;
+      const agLo = 2 * sq * GAP_LO;
+      const a = C / q + 0;
+      const e = residualBound(a, -1, fx, fy, fz, dx, dy, dz, A, rr, agLo, compensate, pEps, rays, i, spheres, j);
+      // NaN (the line passes outside: √ of a negative) compares false: not certified.
+      const cert =
+        tame &
+        bit(Math.abs(r - l) > GAP_MARGIN * el) &
+        bit(l < r) &
+        bit(h < 0) &
+        bit(a - e > tMin) &
+        bit(a + e < tMax) &
+        bit(e <= accept * (Math.abs(a) - e));
+      out[k] = a;
+      SLOW[slow] = k;
+      slow += cert ^ 1;
+      hits += cert;
+    }
+    // Pass 3: the undecided, one by one.
+    for (let c = 0; c < slow; c++) hits += sphereOne(rays, spheres, out, SLOW[c], s);
   }
   return hits;
+}
+
+/**
+ * Tier 1's certificate for stable's root a on side σ (module comment, tier 1):
+ * E with |a − t*| ≤ E, or NaN when σ·d·w does not put a on its root's side of
+ * the midpoint. ŵ = fl(f̂ + fl(a·d)), so w = f + a·d = ŵ + fl + ε with |εᵢ| ≤
+ * u(|fl(a·dᵢ)| + |ŵᵢ|); P = |w|² − R² and d·w from it. fl is f = e − c's
+ * rounding, compensated (TwoSum) when `compensate`, else counted in pEps =
+ * P_EPS_RAW. Small enough for V8 to inline into both callers: its
+ * arguments are not boxed (measured: the batch's pass 2 no slower than with
+ * the lines written out).
+ */
+function residualBound(
+  a: number,
+  side: number,
+  fx: number,
+  fy: number,
+  fz: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  A: number,
+  rr: number,
+  agLo: number,
+  compensate: boolean,
+  pEps: number,
+  rays: Float64Array,
+  i: number,
+  spheres: Float64Array,
+  j: number,
+): number {
+  const wx = fx + a * dx,
+    wy = fy + a * dy,
+    wz = fz + a * dz;
+  const S = wx * wx + wy * wy + wz * wz;
+  const Pm = S - rr;
+  let P = Pm;
+  if (compensate) {
+    // f = e − c's rounding errors (Knuth's TwoSum).
+    let b = fx - rays[i];
+    const flx = rays[i] - (fx - b) + (-spheres[j] - b);
+    b = fy - rays[i + 1];
+    const fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
+    b = fz - rays[i + 2];
+    const flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
+    P = Pm + 2 * (wx * flx + wy * fly + wz * flz);
+  }
+  const mx = dx * wx,
+    my = dy * wy,
+    mz = dz * wz;
+  const sd = side * (mx + my + mz);
+  const M = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
+  const at = Math.abs(a);
+  // |P − P̂|: the squares' sum (P_SQUARES), R²'s rounding u·rr, the subtraction's
+  // and the last sum's, the counted ε through 2ŵ·ε and the correction's own
+  // evaluation (pEps, with Σ|ŵᵢ||pᵢ| ≤ |a|·M), and (fl + ε)² (P_SECOND).
+  const errP =
+    (P_SQUARES * S +
+      u * rr +
+      u * Math.abs(Pm) +
+      u * Math.abs(P) +
+      pEps * (at * M + S) +
+      P_SECOND * (at * at * A + S) +
+      UNDERFLOW) *
+    BOUND_UP;
+  // |d·w − fl(Σmᵢ)| ≤ DOT_SUM·M + DOT_EPS·(|a|A + M).
+  const errDot = (DOT_SUM * M + DOT_EPS * (at * A + M) + UNDERFLOW) * BOUND_UP;
+  // σ·d·w > 0 puts a on its root's side of the midpoint, and then |x| = 2|P|/(σP′ + A·g)
+  // for x = a − t*, the denominator at least 2(σ d̂·ŵ − errDot) + A·g.
+  // (0/0, not the global NaN: V8 boxes a global read in either branch, measured in the kernels.)
+  return agLo > 0 && sd > errDot
+    ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP
+    : 0 / 0;
 }
 
 /** Ray k against sphere k, robust (tiers 1–3 above), with PARAMS; writes out[k] and returns 1 for a hit. */
@@ -751,57 +887,11 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
       // A·g from tier 1's bracket when R − l̂ clears GAP_MARGIN·ε_l, else 0 (then tier 1
       // certifies nothing: tier 2 brackets g itself).
       const agLo = r - l > GAP_MARGIN * el ? 2 * sq * GAP_LO : 0;
-      // f = e − c's rounding errors (Knuth's TwoSum), for the residual, when maxUlps is
-      // tight enough to need them (COMPENSATE_BELOW); else counted in P_EPS_RAW.
-      let flx = 0,
-        fly = 0,
-        flz = 0;
-      if (compensate) {
-        let b = fx - rays[i];
-        flx = rays[i] - (fx - b) + (-spheres[j] - b);
-        b = fy - rays[i + 1];
-        fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
-        b = fz - rays[i + 2];
-        flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
-      }
       // The smaller root, then the larger only when the smaller is before tMin.
       for (let side = -1; side <= 1; side += 2) {
         const start = (side < 0 === h >= 0 ? q / A : C / q) + 0;
-        // Tier 1's certificate for stable's root: ŵ = fl(f̂ + fl(t̂d)), so w = f + t̂d =
-        // ŵ + fl + ε with |εᵢ| ≤ u(|fl(t̂dᵢ)| + |ŵᵢ|); P = |w|² − R² and d·w from it.
-        const wx = fx + start * dx,
-          wy = fy + start * dy,
-          wz = fz + start * dz;
-        const S = wx * wx + wy * wy + wz * wz;
-        const Pm = S - rr;
-        const P = compensate ? Pm + 2 * (wx * flx + wy * fly + wz * flz) : Pm;
-        const mx = dx * wx,
-          my = dy * wy,
-          mz = dz * wz;
-        const sd = side * (mx + my + mz);
-        const M = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
-        const at = Math.abs(start);
-        // |P − P̂|: the squares' sum (P_SQUARES), R²'s rounding u·rr, the subtraction's
-        // and the last sum's, the counted ε through 2ŵ·ε and the correction's own
-        // evaluation (P_EPS, with Σ|ŵᵢ||pᵢ| ≤ |t̂|·M), and (fl + ε)² (P_SECOND).
-        const errP =
-          (P_SQUARES * S +
-            u * rr +
-            u * Math.abs(Pm) +
-            u * Math.abs(P) +
-            pEps * (at * M + S) +
-            P_SECOND * (at * at * A + S) +
-            UNDERFLOW) *
-          BOUND_UP;
-        // |d·w − fl(Σmᵢ)| ≤ DOT_SUM·M + DOT_EPS·(|t̂|A + M).
-        const errDot = (DOT_SUM * M + DOT_EPS * (at * A + M) + UNDERFLOW) * BOUND_UP;
-        // σ·d·w > 0 puts t̂ on its root's side of the midpoint, and then |x| = 2|P|/(σP′ + A·g)
-        // for x = t̂ − t*, the denominator at least 2(σ d̂·ŵ − errDot) + A·g.
         let a = start;
-        let e =
-          agLo > 0 && sd > errDot
-            ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP
-            : NaN;
+        let e = residualBound(start, side, fx, fy, fz, dx, dy, dz, A, rr, agLo, compensate, pEps, rays, i, spheres, j);
         // Tier 2 only when tier 1's bound decides nothing.
         if (!(e <= accept * (Math.abs(a) - e) || a + e < tMin || a - e > tMax)) {
           prepRefine(A, sq, el, r, l);

@@ -137,6 +137,24 @@ describe('robust triangle: the certificate on every hard-case family, maxUlps 1,
   );
 });
 
+/** One ray and sphere through the batch kernel (robust at maxUlps m): its t, Infinity for a miss. */
+function batchSphereOne(rs: ReturnType<typeof ray>, sp: ReturnType<typeof sphere>, m: number): number {
+  const o = rs.origin,
+    d = rs.direction,
+    c = sp.center;
+  const out = new Float64Array(1);
+  intersectSpheres(
+    new Float64Array([o.x, o.y, o.z, d.x, d.y, d.z]),
+    new Float64Array([c.x, c.y, c.z, sp.radius]),
+    out,
+    {
+      method: 'robust',
+      maxUlps: m,
+    },
+  );
+  return out[0];
+}
+
 /** Hits of the benchmark's scene as traces at maxUlps m, with their ray and primitive. */
 function sceneSphereHits(m: number, count: number) {
   const sc = makeScene(4 * count);
@@ -189,9 +207,12 @@ describe('the acceptance rule at its threshold', () => {
         expect(r.decidedBy).toBe('double');
         expect(r.t).toBe(h.t);
         expect(r.tBound).toBe(h.E);
+        // The batch's own tier-1 pass (no trace) decides as the trace does on either side of m*.
+        expect(batchSphereOne(h.rs, h.sp, ms * (1 + JUST))).toBe(h.t);
         traceSphere(h.rs, h.sp, { method: 'robust', maxUlps: ms * (1 - JUST) }, r);
         expect(r.decidedBy, `m* = ${ms}`).not.toBe('double');
         expect(r.hit).toBe(true);
+        expect(batchSphereOne(h.rs, h.sp, ms * (1 - JUST))).toBe(r.t);
       }
     },
   );
