@@ -760,15 +760,38 @@ export function sphereRobust(
   return hits;
 }
 
+/** w·fl for f = e − c's rounding errors fl (Knuth's TwoSum), f̂ = fl(e − c) given. A function of its own: inside residualBound it made that too large for V8 to inline. */
+function wDotFl(
+  rays: Float64Array,
+  i: number,
+  spheres: Float64Array,
+  j: number,
+  fx: number,
+  fy: number,
+  fz: number,
+  wx: number,
+  wy: number,
+  wz: number,
+): number {
+  let b = fx - rays[i];
+  const flx = rays[i] - (fx - b) + (-spheres[j] - b);
+  b = fy - rays[i + 1];
+  const fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
+  b = fz - rays[i + 2];
+  const flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
+  return wx * flx + wy * fly + wz * flz;
+}
+
 /**
  * Tier 1's certificate for stable's root a on side σ (module comment, tier 1):
  * E with |a − t*| ≤ E, or NaN when σ·d·w does not put a on its root's side of
  * the midpoint. ŵ = fl(f̂ + fl(a·d)), so w = f + a·d = ŵ + fl + ε with |εᵢ| ≤
  * u(|fl(a·dᵢ)| + |ŵᵢ|); P = |w|² − R² and d·w from it. fl is f = e − c's
  * rounding, compensated (TwoSum) when `compensate`, else counted in pEps =
- * P_EPS_RAW. Small enough for V8 to inline into both callers: its
- * arguments are not boxed (measured: the batch's pass 2 no slower than with
- * the lines written out).
+ * P_EPS_RAW. Small enough for V8 to inline into both callers, so
+ * its arguments are not boxed (measured: the batch's pass 2 as fast as with
+ * the lines written out; with wDotFl's lines inside, too large to inline, it
+ * ran 1.5× slower). Check with node --trace-turbo-inlining after a change.
  */
 function residualBound(
   a: number,
@@ -794,17 +817,7 @@ function residualBound(
     wz = fz + a * dz;
   const S = wx * wx + wy * wy + wz * wz;
   const Pm = S - rr;
-  let P = Pm;
-  if (compensate) {
-    // f = e − c's rounding errors (Knuth's TwoSum).
-    let b = fx - rays[i];
-    const flx = rays[i] - (fx - b) + (-spheres[j] - b);
-    b = fy - rays[i + 1];
-    const fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
-    b = fz - rays[i + 2];
-    const flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
-    P = Pm + 2 * (wx * flx + wy * fly + wz * flz);
-  }
+  const P = compensate ? Pm + 2 * wDotFl(rays, i, spheres, j, fx, fy, fz, wx, wy, wz) : Pm;
   const mx = dx * wx,
     my = dy * wy,
     mz = dz * wz;
