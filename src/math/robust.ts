@@ -648,6 +648,15 @@ const PERP_V_CHEAP = PERP_V * (1 + gamma(4)) * 0.5;
 const BLOCK = 256;
 const SURVIVORS = new Int32Array(BLOCK);
 const SLOW = new Int32Array(BLOCK);
+/**
+ * The smallest maxUlps for which pass 2 (tier 1 without a branch) runs. It
+ * pays where tier 1 certifies most hits; below, the hits it refuses have their
+ * tier-1 arithmetic done twice. robust/stable on the benchmark's scene, with
+ * the pass and without (measured, one process each): 0.16 and 0.21 at 1 ulp
+ * (tier 1 certifies none), 0.19 and 0.23 at 2, 0.26 and 0.28 at 3, 0.34 both
+ * at 4, 0.42 and 0.39 at 8, 0.53 and 0.42 at 64.
+ */
+const FAST_FROM = 4;
 /** The kernel's parameters for sphereOne: [tMin, tMax, acceptance factor] (doubles passed as arguments would be boxed). */
 const PARAMS = new Float64Array(4);
 
@@ -670,6 +679,7 @@ export function sphereRobust(
     pEps = compensate ? P_EPS : P_EPS_RAW;
   // A trace (steps) runs the full path, the filter skipped.
   const all = s !== undefined ? 1 : 0;
+  const fast = maxUlps >= FAST_FROM;
   let hits = 0;
   for (let base = 0; base < n; base += BLOCK) {
     const end = Math.min(n, base + BLOCK);
@@ -696,8 +706,8 @@ export function sphereRobust(
       SURVIVORS[count] = k;
       count += bit(!(Q * V_MISS_SCALE > reach * reach)) | all;
     }
-    // A trace: sphereOne on every ray (it fills the steps).
-    if (all === 1) {
+    // A trace: sphereOne on every ray (it fills the steps). Below FAST_FROM ulps, too.
+    if (all === 1 || !fast) {
       for (let c = 0; c < count; c++) hits += sphereOne(rays, spheres, out, SURVIVORS[c], s);
       continue;
     }
