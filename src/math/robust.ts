@@ -13,13 +13,15 @@
 // 1. double, stable's arithmetic (sphere.ts). The line's verdict is certain
 //    when |R − |l̂|| > ε_l (PERP_F, PERP_L below). For a root t̂ of stable's the
 //    residual P(t̂) = |f + t̂d|² − R² is evaluated in double with every
-//    rounding counted, f = e − c compensated (TwoSum) below maxUlps 16 and
-//    its rounding counted instead from 16 on; P′(t̂) = 2d·w gives the side of
+//    rounding counted; below maxUlps 16, f = e − c's rounding (TwoSum) and
+//    t̂·d's (Dekker's TwoProduct) are added back, from 16 on they are
+//    counted instead; P′(t̂) = 2d·w gives the side of
 //    the root (P′ < 0 before the midpoint), and since P(t̂) = A·x·(x + σg)
 //    with x = t̂ − t* and g the gap between the roots, |x| = 2|P|/(σP′ + A·g)
 //    ≤ E, A·g bracketed from ε_l (GAP_MARGIN). t̂ is kept when E certifies
-//    maxUlps (measured on the benchmark's scene: 81% of hits at 4 ulps, 98%
-//    at 16, 99.8% at 64; every hit at 1 ulp goes on to tier 2).
+//    maxUlps (measured on the benchmark's scene: 30% of hits at 1 ulp, 71%
+//    at 2, 96% at 4, 98% at 16, 99.9% at 64; t̂·d's TwoProduct took 4 ulps
+//    from 81%).
 // 2. double-double, when tier 1's E is too wide: one Newton step on P from
 //    stable's root with the residual formed almost error-free (TwoSum,
 //    Dekker/Veltkamp TwoProduct — JavaScript has no FMA — as in Shewchuk 1997,
@@ -131,23 +133,42 @@ const PERP_F_CHEAP = PERP_F * (1 + gamma(4)) * 0.5,
 /** Tier 1's residual: Σŵᵢ² in three products and two sums, γ(3)/(1 − γ(3)) ≤ γ(4) of the computed S. */
 const P_SQUARES = gamma(4);
 /**
- * Tier 1's residual: the counted εᵢ (|εᵢ| ≤ u(|pᵢ| + |ŵᵢ|)) through 2ŵ·ε, 2u·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|),
- * and the correction 2ŵ·fl's own evaluation, γ(3)·2Σ|ŵᵢ||flᵢ| ≤ 2uγ(3)(1 + u)·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|);
- * the magnitudes Σ|ŵᵢ||pᵢ| ≤ |t̂|·M and Σŵᵢ² ≤ S within γ(4).
+ * Tier 1's residual, compensated (maxUlps below COMPENSATE_BELOW): f = f̂ + fl
+ * (TwoSum) and a·dᵢ = pᵢ + perrᵢ (Dekker's TwoProduct) exactly, so w = ŵ + δ
+ * with ŵᵢ = fl(f̂ᵢ + pᵢ) = f̂ᵢ + pᵢ + εᵢ, |εᵢ| ≤ u|ŵᵢ|, and δᵢ = flᵢ + perrᵢ − εᵢ;
+ * the correction 2ŵ·g, gᵢ = fl(flᵢ + perrᵢ), is added to P̂. Left: 2ŵ·ε,
+ * at most 2u·Σŵᵢ² ≤ 2u(1 + γ(4))·S; the correction's own evaluation (gᵢ's
+ * rounding and the dot product's), 2γ(4)·Σ|ŵᵢ||gᵢ|, where |gᵢ| ≤ u(1 +
+ * u)((1 + u)|ŵᵢ| + 2|pᵢ|) (|flᵢ| ≤ u|f̂ᵢ|, |perrᵢ| ≤ u|pᵢ|, |f̂ᵢ| ≤ (1 + u)|ŵᵢ| +
+ * |pᵢ|) and Σ|ŵᵢ||pᵢ| ≤ (1 + u)²|a|·M, so 2γ(4)·u(1 + γ(8))·(S + 2|a|M); and
+ * δ² (P_SECOND). TP_S and TP_M are the factors of S and of |a|·M. Underflow:
+ * with underflow, TwoProduct's a·d = p + perr holds up to 5·2⁻¹⁰⁷⁴ (Ogita,
+ * Rump and Oishi 2005, "Accurate sum and dot product", their TwoProduct
+ * theorem), so perrᵢ errs by η ≤ 8·2⁻¹⁰⁷⁴, and 2ŵ·δ by 2Σ|ŵᵢ|η ≤ Σ(kŵᵢ² + η²/k) (AM–GM) with k =
+ * 2⁻⁷³: 2⁻⁷²·S in TP_S, and 3η²/k, far below 2⁻¹⁰⁷⁴, in UNDERFLOW_1. (A term
+ * UNDERFLOW·Σ|ŵᵢ| instead cost a multiplication by a subnormal per ray, which
+ * slowed the batch by a fifth: measured.)
  */
-const P_EPS = (2 * u + 2 * u * gamma(3) * (1 + u)) * (1 + gamma(4));
+/** Tier 1's residual's underflow slack: UNDERFLOW, and one more for TwoProduct's (TP_S). */
+const UNDERFLOW_1 = 2 * UNDERFLOW;
+const TP_S = 2 * u * (1 + gamma(4)) + 2 * gamma(4) * u * (1 + gamma(8)) + 2 ** -72,
+  TP_M = 4 * gamma(4) * u * (1 + gamma(8));
 /**
  * Tier 1's residual with f = e − c's rounding left in: |flᵢ| ≤ u|f̂ᵢ| ≤ u(1 + u)(|ŵᵢ| + |pᵢ|) adds
  * 2u(1 + u)·Σ|ŵᵢ|(|pᵢ| + |ŵᵢ|) through 2ŵ·fl, and the correction's evaluation goes.
  */
 const P_EPS_RAW = (4 * u + 2 * u * u) * (1 + gamma(4));
 /**
- * maxUlps from which tier 1 leaves f's rounding uncompensated: its bound about
- * doubles, which at 16 ulps and more still certifies nearly every hit of the
- * benchmark's scene, for 15 fewer operations per hit.
+ * maxUlps from which tier 1 leaves f's rounding and a·d's uncompensated: its
+ * bound grows by about 2u·|a|·|d||w| (a·d's rounding) over |P′|, which at 16
+ * ulps and more still certifies nearly every hit of the benchmark's scene,
+ * for some 50 fewer operations per hit.
  */
 const COMPENSATE_BELOW = 16;
-/** Tier 1's residual: the dropped (fl + ε)² ≤ 8u²(1 + u)²·Σ(pᵢ² + ŵᵢ²), Σpᵢ² ≤ t̂²Â(1 + γ(6)): within γ(8). */
+/**
+ * Tier 1's residual: the dropped δ², Σδᵢ² ≤ 8u²(1 + u)²·Σ(pᵢ² + ŵᵢ²) (|δᵢ| ≤ u((2 + u)|ŵᵢ| + 2|pᵢ|),
+ * compensated or not), Σpᵢ² ≤ a²Â(1 + γ(6)): within γ(8).
+ */
 const P_SECOND = 8 * u * u * (1 + gamma(8));
 /** Tier 1's d·w: the dot product's γ(3) of Σ|dᵢŵᵢ| ≤ M(1 + u). */
 const DOT_SUM = gamma(3) * (1 + gamma(1));
@@ -648,15 +669,24 @@ const PERP_V_CHEAP = PERP_V * (1 + gamma(4)) * 0.5;
 const BLOCK = 256;
 const SURVIVORS = new Int32Array(BLOCK);
 const SLOW = new Int32Array(BLOCK);
+/** lowParts' result: f's and a·d's rounding per component (module scratch; 0 when tier 1 does not compensate). */
+const LOW = new Float64Array(3);
+/**
+ * residualBound's factor of S, its terms summed: the squares' sum (P_SQUARES),
+ * δ²'s (P_SECOND), and what compensation leaves (TP_S) or the roundings
+ * themselves (P_EPS_RAW). Summed in double, the constant may round down by
+ * one u, within BOUND_UP's count.
+ */
+const tier1Eps = (compensate: boolean) => P_SQUARES + P_SECOND + (compensate ? TP_S : P_EPS_RAW);
 /**
  * The smallest maxUlps for which pass 2 (tier 1 without a branch) runs. It
  * pays where tier 1 certifies most hits; below, the hits it refuses have their
- * tier-1 arithmetic done twice. robust/stable on the benchmark's scene, with
- * the pass and without (measured, one process each): 0.16 and 0.21 at 1 ulp
- * (tier 1 certifies none), 0.19 and 0.23 at 2, 0.26 and 0.28 at 3, 0.34 both
- * at 4, 0.42 and 0.39 at 8, 0.53 and 0.42 at 64.
+ * tier-1 arithmetic done twice. Tier 1 (compensated) certifies 30% of the
+ * benchmark scene's hits at 1 ulp, 71% at 2, 96% at 4; robust/stable with the
+ * pass and without (measured, one process each): 0.18 and 0.20 at 1 ulp, 0.27
+ * and 0.26 at 2, 0.36 and 0.31 at 3.
  */
-const FAST_FROM = 4;
+const FAST_FROM = 2;
 /** The kernel's parameters for sphereOne: [tMin, tMax, acceptance factor] (doubles passed as arguments would be boxed). */
 const PARAMS = new Float64Array(4);
 
@@ -675,8 +705,11 @@ export function sphereRobust(
   PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
   PARAMS[3] = maxUlps < COMPENSATE_BELOW ? 1 : 0;
   const accept = PARAMS[2],
-    compensate = PARAMS[3] === 1,
-    pEps = compensate ? P_EPS : P_EPS_RAW;
+    compensate = PARAMS[3] === 1;
+  const epsS = tier1Eps(compensate),
+    epsM = compensate ? TP_M : P_EPS_RAW;
+  // Not compensating, tier 1's residual takes no correction (residualBound adds 2ŵ·LOW).
+  if (!compensate) LOW.fill(0);
   // A trace (steps) runs the full path, the filter skipped.
   const all = s !== undefined ? 1 : 0;
   const fast = maxUlps >= FAST_FROM;
@@ -749,7 +782,8 @@ export function sphereRobust(
       const C = ff - rr;
       const agLo = 2 * sq * GAP_LO;
       const a = C / q + 0;
-      const e = residualBound(a, -1, fx, fy, fz, dx, dy, dz, A, rr, agLo, compensate, pEps, rays, i, spheres, j);
+      if (compensate) lowParts(rays, i, spheres, j, a);
+      const e = residualBound(a, -1, fx, fy, fz, dx, dy, dz, A, rr, agLo, epsS, epsM);
       // NaN (the line passes outside: √ of a negative) compares false: not certified.
       const cert =
         tame &
@@ -770,37 +804,42 @@ export function sphereRobust(
   return hits;
 }
 
-/** w·fl for f = e − c's rounding errors fl (Knuth's TwoSum), f̂ = fl(e − c) given. A function of its own: inside residualBound it made that too large for V8 to inline. */
-function wDotFl(
-  rays: Float64Array,
-  i: number,
-  spheres: Float64Array,
-  j: number,
-  fx: number,
-  fy: number,
-  fz: number,
-  wx: number,
-  wy: number,
-  wz: number,
-): number {
-  let b = fx - rays[i];
-  const flx = rays[i] - (fx - b) + (-spheres[j] - b);
-  b = fy - rays[i + 1];
-  const fly = rays[i + 1] - (fy - b) + (-spheres[j + 1] - b);
-  b = fz - rays[i + 2];
-  const flz = rays[i + 2] - (fz - b) + (-spheres[j + 2] - b);
-  return wx * flx + wy * fly + wz * flz;
+/**
+ * Tier 1's compensated residual (TP_S): LOW[i] = gᵢ = fl(flᵢ + perrᵢ) for ray i
+ * and sphere j at the root a, flᵢ f = e − c's rounding (Knuth's TwoSum) and
+ * perrᵢ a·dᵢ's (Dekker's TwoProduct with Veltkamp's split; exact for the tame
+ * magnitudes tier 1 takes, |a| < 2⁹⁹⁶, but for underflow: TP_S). Called by residualBound's
+ * callers, not by it: inside it, residualBound grew past what V8 inlines
+ * (measured: the batch's pass 2 ran 3× slower), and a double passed to a call
+ * V8 does not inline is boxed.
+ */
+function lowParts(rays: Float64Array, i: number, spheres: Float64Array, j: number, a: number): void {
+  let z = SPLIT * a;
+  const ah = z - (z - a),
+    al = a - ah;
+  for (let c = 0; c < 3; c++) {
+    const e = rays[i + c],
+      n = -spheres[j + c],
+      d = rays[i + 3 + c];
+    const f = e + n,
+      b = f - e;
+    z = SPLIT * d;
+    const h = z - (z - d),
+      l = d - h,
+      p = a * d;
+    LOW[c] = e - (f - b) + (n - b) + (al * l - (p - ah * h - al * h - ah * l));
+  }
 }
 
 /**
  * Tier 1's certificate for stable's root a on side σ (module comment, tier 1):
  * E with |a − t*| ≤ E, or NaN when σ·d·w does not put a on its root's side of
- * the midpoint. ŵ = fl(f̂ + fl(a·d)), so w = f + a·d = ŵ + fl + ε with |εᵢ| ≤
- * u(|fl(a·dᵢ)| + |ŵᵢ|); P = |w|² − R² and d·w from it. fl is f = e − c's
- * rounding, compensated (TwoSum) when `compensate`, else counted in pEps =
- * P_EPS_RAW. Small enough for V8 to inline into both callers, so
+ * the midpoint; agLo > 0 (the caller's to check). ŵ = fl(f̂ + fl(a·d)), so w = f + a·d = ŵ + fl + ε with |εᵢ| ≤
+ * u(|fl(a·dᵢ)| + |ŵᵢ|); P = |w|² − R² and d·w from it. With `compensate`
+ * f = e − c's rounding and a·d's are added back (LOW, from lowParts: TP_S),
+ * else counted (P_EPS_RAW). Small enough for V8 to inline into both callers, so
  * its arguments are not boxed (measured: the batch's pass 2 as fast as with
- * the lines written out; with wDotFl's lines inside, too large to inline, it
+ * the lines written out; with f's TwoSum inside, too large to inline, it
  * ran 1.5× slower). Check with node --trace-turbo-inlining after a change.
  */
 function residualBound(
@@ -815,45 +854,34 @@ function residualBound(
   A: number,
   rr: number,
   agLo: number,
-  compensate: boolean,
-  pEps: number,
-  rays: Float64Array,
-  i: number,
-  spheres: Float64Array,
-  j: number,
+  epsS: number,
+  epsM: number,
 ): number {
   const wx = fx + a * dx,
     wy = fy + a * dy,
     wz = fz + a * dz;
   const S = wx * wx + wy * wy + wz * wz;
   const Pm = S - rr;
-  const P = compensate ? Pm + 2 * wDotFl(rays, i, spheres, j, fx, fy, fz, wx, wy, wz) : Pm;
+  const P = Pm + 2 * (wx * LOW[0] + wy * LOW[1] + wz * LOW[2]);
   const mx = dx * wx,
     my = dy * wy,
     mz = dz * wz;
   const sd = side * (mx + my + mz);
   const M = Math.abs(mx) + Math.abs(my) + Math.abs(mz);
   const at = Math.abs(a);
-  // |P − P̂|: the squares' sum (P_SQUARES), R²'s rounding u·rr, the subtraction's
-  // and the last sum's, the counted ε through 2ŵ·ε and the correction's own
-  // evaluation (pEps, with Σ|ŵᵢ||pᵢ| ≤ |a|·M), and (fl + ε)² (P_SECOND).
+  // |P − P̂|: R²'s rounding u·rr, the subtraction's and the last sum's; epsS·S
+  // (tier1Eps: the squares' sum, δ²'s S part, and what compensation leaves or
+  // the roundings themselves) and epsM·|a|M (Σ|ŵᵢ||pᵢ| ≤ |a|·M); δ²'s other
+  // part, P_SECOND·a²A; underflow, UNDERFLOW_1.
   const errP =
-    (P_SQUARES * S +
-      u * rr +
-      u * Math.abs(Pm) +
-      u * Math.abs(P) +
-      pEps * (at * M + S) +
-      P_SECOND * (at * at * A + S) +
-      UNDERFLOW) *
+    (u * (rr + Math.abs(Pm) + Math.abs(P)) + epsS * S + epsM * (at * M) + P_SECOND * (at * at * A) + UNDERFLOW_1) *
     BOUND_UP;
   // |d·w − fl(Σmᵢ)| ≤ DOT_SUM·M + DOT_EPS·(|a|A + M).
   const errDot = (DOT_SUM * M + DOT_EPS * (at * A + M) + UNDERFLOW) * BOUND_UP;
   // σ·d·w > 0 puts a on its root's side of the midpoint, and then |x| = 2|P|/(σP′ + A·g)
   // for x = a − t*, the denominator at least 2(σ d̂·ŵ − errDot) + A·g.
   // (0/0, not the global NaN: V8 boxes a global read in either branch, measured in the kernels.)
-  return agLo > 0 && sd > errDot
-    ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP
-    : 0 / 0;
+  return sd > errDot ? ((2 * (Math.abs(P) + errP)) / ((2 * (sd - errDot) + agLo) * DEN_DOWN)) * BOUND_UP : 0 / 0;
 }
 
 /** Ray k against sphere k, robust (tiers 1–3 above), with PARAMS; writes out[k] and returns 1 for a hit. */
@@ -864,7 +892,8 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
     tMax = PARAMS[1],
     accept = PARAMS[2];
   const compensate = PARAMS[3] === 1;
-  const pEps = compensate ? P_EPS : P_EPS_RAW;
+  const epsS = tier1Eps(compensate),
+    epsM = compensate ? TP_M : P_EPS_RAW;
   const steps = s !== undefined;
   const dx = rays[i + 3],
     dy = rays[i + 4],
@@ -914,7 +943,9 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
       for (let side = -1; side <= 1; side += 2) {
         const start = (side < 0 === h >= 0 ? q / A : C / q) + 0;
         let a = start;
-        let e = residualBound(start, side, fx, fy, fz, dx, dy, dz, A, rr, agLo, compensate, pEps, rays, i, spheres, j);
+        // (agLo = 0: no bracket on the gap, tier 1 certifies nothing.)
+        if (compensate) lowParts(rays, i, spheres, j, start);
+        let e = agLo > 0 ? residualBound(start, side, fx, fy, fz, dx, dy, dz, A, rr, agLo, epsS, epsM) : 0 / 0;
         // Tier 2 only when tier 1's bound decides nothing.
         if (!(e <= accept * (Math.abs(a) - e) || a + e < tMin || a - e > tMax)) {
           prepRefine(A, sq, el, r, l);

@@ -188,10 +188,11 @@ function sceneTriangleHits(m: number, count: number) {
 const JUST = 1e-9;
 
 describe('the acceptance rule at its threshold', () => {
-  // (maxUlps below 16 and from 16 on, tier 1 bounds t differently: f = e − c compensated or not;
-  // each regime's threshold is tested within it.)
+  // (maxUlps below 16 and from 16 on, tier 1 bounds t differently: f = e − c and t·d compensated
+  // or not; each regime's threshold is tested within it. Compensated, about a third of the
+  // scene's hits certify within 1 ulp, below the range maxUlps may take.)
   test.each([
-    [4, 1, 16, 200],
+    [4, 1, 16, 150],
     [64, 16, Infinity, 3],
   ])(
     'sphere tier 1 (double) at maxUlps %i: kept just above m*, refused just below (tier 2 decides)',
@@ -443,31 +444,49 @@ describe("tier 1's bound, restated", () => {
     const fx = ox - cx,
       fy = oy - cy,
       fz = oz - cz;
-    const [flx, fly, flz] = compensated ? [two(ox, cx), two(oy, cy), two(oz, cz)] : [0, 0, 0];
+    // t·dᵢ's rounding, exactly (Dekker's TwoProduct, written here with the halves formed independently).
+    const split = (x: number) => {
+      const z = 134217729 * x;
+      const h = z - (z - x);
+      return [h, x - h];
+    };
+    const [th, tl] = split(t);
+    const prodErr = (d: number) => {
+      const [dh, dl] = split(d);
+      return tl * dl - (t * d - th * dh - tl * dh - th * dl);
+    };
+    const [flx, fly, flz] = compensated
+      ? [two(ox, cx) + prodErr(dx), two(oy, cy) + prodErr(dy), two(oz, cz) + prodErr(dz)]
+      : [0, 0, 0];
     const wx = fx + t * dx,
       wy = fy + t * dy,
       wz = fz + t * dz;
     const S = wx * wx + wy * wy + wz * wz,
       rr = r * r,
       Pm = S - rr;
-    const Ph = Pm + 2 * (wx * flx + wy * fly + wz * flz);
+    const Ph = compensated ? Pm + 2 * (wx * flx + wy * fly + wz * flz) : Pm;
     const m = [dx * wx, dy * wy, dz * wz];
     const sd = side * (m[0] + m[1] + m[2]);
     const M = Math.abs(m[0]) + Math.abs(m[1]) + Math.abs(m[2]);
     const A = dx * dx + dy * dy + dz * dz;
     const at = Math.abs(t);
-    const pEps = compensated
-      ? (2 * u + 2 * u * gamma(3) * (1 + u)) * (1 + gamma(4))
-      : (4 * u + 2 * u * u) * (1 + gamma(4));
+    // Compensated: 2ŵ·ε (2u(1 + γ(4))·S) and the correction's evaluation (2γ(4)·u(1 + γ(8))·(S + 2|t|M));
+    // not: both roundings of ŵ and f's, (4u + 2u²)(1 + γ(4))·(|t|M + S).
+    // (and TwoProduct's underflow: 2⁻⁷²·S and one more 64·2⁻¹⁰⁷⁴)
+    const cS = 2 * u * (1 + gamma(4)) + 2 * gamma(4) * u * (1 + gamma(8)) + 2 ** -72,
+      cM = 4 * gamma(4) * u * (1 + gamma(8)),
+      raw = (4 * u + 2 * u * u) * (1 + gamma(4));
     const errP =
       (gamma(4) * S +
         u * rr +
         u * Math.abs(Pm) +
         u * Math.abs(Ph) +
-        pEps * (at * M + S) +
+        (compensated ? cS * S + cM * (at * M) : raw * (at * M + S)) +
         8 * u * u * (1 + gamma(8)) * (at * at * A + S) +
-        eta) *
+        2 * eta) *
       up;
+    // (robust.ts sums the terms in another order and folds the constants of S into one:
+    // the two agree to 1e-12, the tolerance below.)
     const errDot = (gamma(3) * (1 + gamma(1)) * M + 2 * u * (1 + u) * (1 + gamma(4)) * (at * A + M) + eta) * up;
     const agLo = 2 * Math.sqrt(discQ) * (1 - 1 / 64) * (1 - gamma(6));
     return ((2 * (Math.abs(Ph) + errP)) / ((2 * (sd - errDot) + agLo) * (1 - gamma(4)))) * up;

@@ -28,11 +28,26 @@ describe('robust sphere', () => {
     expect(t.tBound).toBeLessThan(16 * 2 ** -53 * 4);
     expect(t.tBoundUlps).toBeCloseTo(t.tBound / 2 ** -50, 12);
   });
-  test('at maxUlps 1 the same hit needs tier 2: a Newton step whose rounding is exact (t = 4, E ≪ 1 ulp)', () => {
+  test("at maxUlps 1 the same hit is still tier 1's: compensated, its bound is 7u/2, under half an ulp of 4", () => {
+    // S = |w|² = 1 and R² = 1: P's evaluation errs by about 7u (the squares' γ(4),
+    // R²'s u, what compensation leaves, 2u); E = 2·7u/(2P′/2 + A·g) = 14u/4.
     const t = traceSphere(ray([0, 0, 5], [0, 0, -1]), unit, { method: 'robust', maxUlps: 1 });
     expect(t.t).toBe(4);
-    expect(t.decidedBy).toBe('double-double');
-    expect(t.tBoundUlps).toBeLessThan(0.01);
+    expect(t.decidedBy).toBe('double');
+    expect(t.tBoundUlps).toBeGreaterThan(0.4);
+    expect(t.tBoundUlps).toBeLessThan(0.5);
+  });
+  test('R = 2 (t = 3): tier 1 bounds t to 1.76 ulps, enough at 4; at 1, tier 2: a Newton step whose rounding is exact (E ≪ 1 ulp)', () => {
+    // S = R² = 4 makes P's evaluation error 4× larger against P′ = 2R = 4: E ≈ 28u·2/8 = 7u, 1.75 ulps of 3.
+    const two = { center: v(0, 0, 0), radius: 2 };
+    const t4 = traceSphere(ray([0, 0, 5], [0, 0, -1]), two, { method: 'robust' });
+    expect([t4.t, t4.decidedBy]).toEqual([3, 'double']);
+    expect(t4.tBoundUlps).toBeGreaterThan(1.5);
+    expect(t4.tBoundUlps).toBeLessThan(2);
+    const t1 = traceSphere(ray([0, 0, 5], [0, 0, -1]), two, { method: 'robust', maxUlps: 1 });
+    expect(t1.t).toBe(3);
+    expect(t1.decidedBy).toBe('double-double');
+    expect(t1.tBoundUlps).toBeLessThan(0.01);
   });
   test('a tangent ray (|l| = R exactly) goes to exact, which hits at t = 5', () => {
     const t = traceSphere(ray([1, 0, 5], [0, 0, -1]), unit, { method: 'robust' });
