@@ -687,8 +687,12 @@ const tier1Eps = (compensate: boolean) => P_SQUARES + P_SECOND + (compensate ? T
  * and 0.26 at 2, 0.36 and 0.31 at 3.
  */
 const FAST_FROM = 2;
-/** The kernel's parameters for sphereOne: [tMin, tMax, acceptance factor] (doubles passed as arguments would be boxed). */
-const PARAMS = new Float64Array(4);
+/**
+ * The kernel's parameters for sphereOne, set once per call by sphereRobust:
+ * [tMin, tMax, acceptance factor, compensate (1 or 0), tier 1's epsS, epsM]
+ * (doubles passed as arguments would be boxed).
+ */
+const PARAMS = new Float64Array(6);
 
 export function sphereRobust(
   rays: Float64Array,
@@ -703,11 +707,13 @@ export function sphereRobust(
   PARAMS[0] = tMin;
   PARAMS[1] = tMax;
   PARAMS[2] = acceptFactor(checkMaxUlps(maxUlps));
-  PARAMS[3] = maxUlps < COMPENSATE_BELOW ? 1 : 0;
+  const compensate = maxUlps < COMPENSATE_BELOW;
+  PARAMS[3] = compensate ? 1 : 0;
+  PARAMS[4] = tier1Eps(compensate);
+  PARAMS[5] = compensate ? TP_M : P_EPS_RAW;
   const accept = PARAMS[2],
-    compensate = PARAMS[3] === 1;
-  const epsS = tier1Eps(compensate),
-    epsM = compensate ? TP_M : P_EPS_RAW;
+    epsS = PARAMS[4],
+    epsM = PARAMS[5];
   // Not compensating, tier 1's residual takes no correction (residualBound adds 2ŵ·LOW).
   if (!compensate) LOW.fill(0);
   // A trace (steps) runs the full path, the filter skipped.
@@ -892,8 +898,8 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
     tMax = PARAMS[1],
     accept = PARAMS[2];
   const compensate = PARAMS[3] === 1;
-  const epsS = tier1Eps(compensate),
-    epsM = compensate ? TP_M : P_EPS_RAW;
+  const epsS = PARAMS[4],
+    epsM = PARAMS[5];
   const steps = s !== undefined;
   const dx = rays[i + 3],
     dy = rays[i + 4],
