@@ -9,10 +9,13 @@
 import { describe, expect, test } from 'vitest';
 import {
   batchCombinations,
+  infoOf,
   intersectSpheres,
   intersectTriangles,
   type SphereBatchOptions,
   type TriangleBatchOptions,
+  traceTriangle,
+  vec3,
 } from '../../src/math';
 
 const N = 11;
@@ -148,5 +151,100 @@ describe.each(triangleBatch)('triangle %s %s, every lane', (method, precision) =
         else t[k - 6] = bad;
         expect(batchTri(r, t, o), `coordinate ${k} = ${bad}`).toEqual(all(Infinity));
       }
+  });
+});
+
+/** The triple (x, y, z) of each point in a flat list, its axes rotated k times: (z, x, y) for k = 1. */
+const rotate = (v: number[], k: number) => v.map((_, i) => v[i - (i % 3) + (((i % 3) + 3 - k) % 3)]);
+
+describe.each(triangleBatch)('triangle %s %s, every lane, every plane', (method, precision) => {
+  const o = { method, precision };
+  // T and the ray down onto it with the axes rotated: the triangle in the plane
+  // x = 0 (normal along x alone), then y = 0. A validity test that ignored one
+  // component of the normal would call these triangles degenerate.
+  test.each([1, 2])('the triangle in a coordinate plane (rotation %i): a hit at t = 1', (k) => {
+    expect(batchTri(rotate(down(0.25, 0.25), k), rotate(T, k), o)).toEqual(all(1));
+  });
+  // Triangles in the plane z = 0 whose edges make a wrong normal vanish:
+  // edges (1, 1, 0) and (1, −1, 0) give n = (0, 0, −2), but a `+` for the `−`
+  // in a component 0 (b₁c₂ + b₂c₁ = 0); edges (1, 2, 0) and (2, 1, 0) give
+  // n = (0, 0, −3), but b₁c₂ − b₂/c₁ = 0. T's edges, along the axes, catch
+  // neither. Each is rotated into the three coordinate planes and met at
+  // β = γ = ¼ by rays whose largest component lies along each axis the ray
+  // is not parallel to, and from either side, so watertight's sheared frame
+  // (kx, ky, kz, swapped or not) sees the normal along each of its axes. Every value is a small dyadic: t = 1 exactly.
+  const EDGES = [
+    [0, 0, 0, 1, 1, 0, 1, -1, 0],
+    [0, 0, 0, 1, 2, 0, 2, 1, 0],
+  ];
+  const DIRS = [
+    [0, 0, -1],
+    [0, 0, 1],
+    [2, 0, -1],
+    [0, 2, -1],
+  ];
+  test.each([0, 1, 2])('edges that make a wrong normal vanish, rotated %i times: batch and trace hit at t = 1', (k) => {
+    for (const base of EDGES)
+      for (const dir of DIRS) {
+        const tri = rotate(base, k);
+        const target = [0, 1, 2].map((c) => (tri[3 + c] + tri[6 + c]) / 4);
+        const d = rotate(dir, k);
+        const ray = [...target.map((x, c) => x - d[c]), ...d];
+        const what = `triangle ${tri.join(' ')}, ray ${ray.join(' ')}`;
+        expect(batchTri(ray, tri, o), what).toEqual(all(1));
+        const p = (i: number) => vec3(tri[i], tri[i + 1], tri[i + 2]);
+        const tr = traceTriangle(
+          { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
+          { a: p(0), b: p(3), c: p(6) },
+          o,
+        );
+        expect([tr.hit, tr.t], what).toEqual([true, 1]);
+      }
+  });
+});
+
+// Three vertices with b − a and c − a parallel in float64 arithmetic:
+// (b − a) × (c − a) rounds to exactly 0, so validate.ts calls the triangle
+// degenerate. Yet the determinant (M, e1·(d × e2), U + V + W) rounds to a
+// nonzero value and β, γ (U, V, W) come out with one sign: without the
+// validity test each float64 method would report a hit at t ≈ 1 (found by
+// search, the ray aimed at the middle vertex). The doubles themselves are not
+// collinear (0.1, −0.9 and −1.9 are not), so a method with exact verdicts sees
+// a thin triangle and the ray meeting its vertex b at t = 1. Float64 only:
+// rounded to float32 the vertices are no longer parallel in its arithmetic.
+const COLLINEAR = [2, 1, 0.1, 1.25, 1.75, -0.9, 0.5, 2.5, -1.9];
+const AT_B = [3.3, 2.9, -0.4, -2.05, -1.15, -0.5];
+
+describe.each(triangleBatch.filter(([, p]) => p === 'float64'))(
+  'triangle %s %s, a degenerate triangle',
+  (method, precision) => {
+    test('vertices parallel in float64, the determinant nonzero by rounding: a miss in every lane (exact verdicts: vertex b at t = 1)', () => {
+      const exactVerdicts = infoOf('triangle', method as string)?.exactVerdicts;
+      expect(exactVerdicts).toBeTypeOf('boolean');
+      expect(batchTri(AT_B, COLLINEAR, { method, precision })).toEqual(all(exactVerdicts ? 1 : Infinity));
+    });
+  },
+);
+
+// Watertight's axis kz is where |d| is largest, the first of x, y, z on a tie
+// (Woop et al.). Choosing the other tied axis is as valid but changes t's last
+// bit on these rays (found by search), so the batch must keep the trace's rule
+// in every lane.
+const TIES: [string, number[], number[]][] = [
+  ['|dx| = |dy|', [-0.5, 0.2, -1.2, 1.7, -1.7, 0.1], [-1.1, -1.2, 1.5, 0.7, 0.4, 0.1, 0.1, 0, -1.8]],
+  ['|dx| = |dz|', [2.1, -0.2, -2.5, -0.9, -0.4, 0.9], [-1.9, 0.1, -0.3, 1.2, -2, -0.1, 0.8, -1.7, -1.8]],
+  ['|dy| = |dz|', [1.4, -0.6, 2.5, -0.4, 1.2, -1.2], [-1.8, -1, -1.3, 0.9, 0.9, 2, 1.8, -1.5, 0]],
+];
+
+describe.each(triangleBatch.filter(([m]) => m === 'watertight'))('triangle %s %s, axis ties', (method, precision) => {
+  test.each(TIES)("%s: every lane gives the trace's t, bit for bit", (_, ray, tri) => {
+    const p = (k: number) => vec3(tri[k], tri[k + 1], tri[k + 2]);
+    const tr = traceTriangle(
+      { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
+      { a: p(0), b: p(3), c: p(6) },
+      { method, precision },
+    );
+    expect(tr.hit).toBe(true);
+    expect(batchTri(ray, tri, { method, precision })).toEqual(all(tr.t));
   });
 });
