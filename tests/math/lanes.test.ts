@@ -107,6 +107,17 @@ describe.each(triangleBatch)('triangle %s %s, every lane', (method, precision) =
     ])
       expect(batchTri(down(x, y), T, o), `(${x}, ${y})`).toEqual(all(1));
   });
+  test('on the edges and at the vertices from below (the back face: every edge function ≤ 0): hits', () => {
+    for (const [x, y] of [
+      [0, 0.5],
+      [0.5, 0],
+      [0.5, 0.5],
+      [0, 0],
+      [1, 0],
+      [0, 1],
+    ])
+      expect(batchTri([x, y, -1, 0, 0, 1], T, o), `(${x}, ${y})`).toEqual(all(1));
+  });
   test('just outside each edge (2⁻¹⁰ past it): misses', () => {
     const j = 2 ** -10;
     for (const [x, y] of [
@@ -246,5 +257,36 @@ describe.each(triangleBatch.filter(([m]) => m === 'watertight'))('triangle %s %s
     );
     expect(tr.hit).toBe(true);
     expect(batchTri(ray, tri, { method, precision })).toEqual(all(tr.t));
+  });
+});
+
+// The batch tests min(rays, primitives, out.length) pairs (batch.ts). With
+// out shorter than the rays, a loop that ran one pair too far would test the
+// extra ray: its write past out's end is dropped, but it would count a hit.
+describe.each(triangleBatch)('triangle %s %s, out shorter than the rays', (method, precision) => {
+  test('N + 1 rays that all hit, out of length N: N hits, out all t = 1', () => {
+    const rays = new Float64Array(6 * (N + 1)),
+      tris = new Float64Array(9 * (N + 1)),
+      out = new Float64Array(N);
+    for (let k = 0; k <= N; k++) {
+      rays.set(down(0.25, 0.25), 6 * k);
+      tris.set(T, 9 * k);
+    }
+    expect(intersectTriangles(rays, tris, out, { method, precision })).toBe(N);
+    expect([...out]).toEqual(all(1));
+  });
+});
+
+describe.each(sphereBatch)('sphere %s %s, out shorter than the rays', (method, precision) => {
+  test('N + 1 rays that all hit, out of length N: N hits, out all t = 4', () => {
+    const rays = new Float64Array(6 * (N + 1)),
+      spheres = new Float64Array(4 * (N + 1)),
+      out = new Float64Array(N);
+    for (let k = 0; k <= N; k++) {
+      rays.set(e, 6 * k);
+      spheres.set(unit, 4 * k);
+    }
+    expect(intersectSpheres(rays, spheres, out, { method, precision })).toBe(N);
+    expect([...out]).toEqual(Array(N).fill(4));
   });
 });
