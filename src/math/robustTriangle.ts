@@ -414,51 +414,37 @@ export function triangleRobust(
     let count = 0;
     // Pass 1: tier 1's certified edge signs; a ray survives unless it certainly misses.
     for (let m = base, ri = 6 * base, pj = 9 * base; m < end; m++, ri += 6, pj += 9) {
-      const ox = rays[ri],
-        oy = rays[ri + 1],
-        oz = rays[ri + 2];
       const dx = rays[ri + 3],
         dy = rays[ri + 4],
         dz = rays[ri + 5];
-      const ax = tris[pj],
-        ay = tris[pj + 1],
-        az = tris[pj + 2];
-      const bx = tris[pj + 3],
-        by = tris[pj + 4],
-        bz = tris[pj + 5];
-      const cx = tris[pj + 6],
-        cy = tris[pj + 7],
-        cz = tris[pj + 8];
-      // Tier 1: watertight's edge functions (as in triangle.ts).
-      const Ax0 = ax - ox,
-        Ay0 = ay - oy,
-        Az0 = az - oz;
-      const Bx0 = bx - ox,
-        By0 = by - oy,
-        Bz0 = bz - oz;
-      const Cx0 = cx - ox,
-        Cy0 = cy - oy,
-        Cz0 = cz - oz;
+      // kz: where |d| is largest (the first on ties), kx and ky swapped when
+      // d_kz < 0 or NaN, chosen without a branch and read as indices (as
+      // triangle.ts does; a branch per ray's direction was mispredicted on
+      // random directions). The same values as translating, then permuting.
       const adx = Math.abs(dx),
         ady = Math.abs(dy),
         adz = Math.abs(dz);
-      let dkx: number, dky: number, dkz: number;
-      let Akx: number, Aky: number, Akz: number, Bkx: number, Bky: number, Bkz: number;
-      let Ckx: number, Cky: number, Ckz: number;
-      // prettier-ignore
-      if (adx >= ady && adx >= adz) {
-      dkz = dx; Akz = Ax0; Bkz = Bx0; Ckz = Cx0;
-      if (dx >= 0) { dkx = dy; dky = dz; Akx = Ay0; Aky = Az0; Bkx = By0; Bky = Bz0; Ckx = Cy0; Cky = Cz0; }
-      else { dkx = dz; dky = dy; Akx = Az0; Aky = Ay0; Bkx = Bz0; Bky = By0; Ckx = Cz0; Cky = Cy0; }
-    } else if (ady >= adz) {
-      dkz = dy; Akz = Ay0; Bkz = By0; Ckz = Cy0;
-      if (dy >= 0) { dkx = dz; dky = dx; Akx = Az0; Aky = Ax0; Bkx = Bz0; Bky = Bx0; Ckx = Cz0; Cky = Cx0; }
-      else { dkx = dx; dky = dz; Akx = Ax0; Aky = Az0; Bkx = Bx0; Bky = Bz0; Ckx = Cx0; Cky = Cz0; }
-    } else {
-      dkz = dz; Akz = Az0; Bkz = Bz0; Ckz = Cz0;
-      if (dz >= 0) { dkx = dx; dky = dy; Akx = Ax0; Aky = Ay0; Bkx = Bx0; Bky = By0; Ckx = Cx0; Cky = Cy0; }
-      else { dkx = dy; dky = dx; Akx = Ay0; Aky = Ax0; Bkx = By0; Bky = Bx0; Ckx = Cy0; Cky = Cx0; }
-    }
+      const xMax = bit(adx >= ady) & bit(adx >= adz);
+      const yMax = (xMax ^ 1) & bit(ady >= adz);
+      const kz = ((xMax ^ 1) * (2 - yMax)) | 0;
+      const dkz = rays[ri + 3 + kz];
+      const flip = bit(dkz >= 0) ^ 1;
+      const kx = ((kz + 1 + flip) % 3) | 0,
+        ky = ((kz + 2 - flip) % 3) | 0;
+      const dkx = rays[ri + 3 + kx],
+        dky = rays[ri + 3 + ky];
+      const ox = rays[ri + kx],
+        oy = rays[ri + ky],
+        oz = rays[ri + kz];
+      const Akx = tris[pj + kx] - ox,
+        Aky = tris[pj + ky] - oy,
+        Akz = tris[pj + kz] - oz;
+      const Bkx = tris[pj + 3 + kx] - ox,
+        Bky = tris[pj + 3 + ky] - oy,
+        Bkz = tris[pj + 3 + kz] - oz;
+      const Ckx = tris[pj + 6 + kx] - ox,
+        Cky = tris[pj + 6 + ky] - oy,
+        Ckz = tris[pj + 6 + kz] - oz;
       const Sx = dkx / dkz;
       const Sy = dky / dkz;
       const Ax = Akx - Sx * Akz,
