@@ -419,8 +419,10 @@ export function triangleRobust(
         dz = rays[ri + 5];
       // kz: where |d| is largest (the first on ties), kx and ky swapped when
       // d_kz < 0 or NaN, chosen without a branch and read as indices (as
-      // triangle.ts does; a branch per ray's direction was mispredicted on
-      // random directions). The same values as translating, then permuting.
+      // triangle.ts does). Six branches on the ray's direction, as before,
+      // were mispredicted on random directions: robust/watertight on the
+      // benchmark's scene was 0.39 at 64 ulps with them, 0.43 without. The
+      // values are those of translating, then permuting.
       const adx = Math.abs(dx),
         ady = Math.abs(dy),
         adz = Math.abs(dz);
