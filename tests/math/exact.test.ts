@@ -7,7 +7,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { decompose, isqrt, ratToDouble, traceSphere, traceTriangle } from '../../src/math';
-import { bitLength } from '../../src/math/exact';
+import { bitLength, sphereRootWithin, triangleTWithin } from '../../src/math/exact';
 import { show } from './helpers';
 
 describe('ratToDouble', () => {
@@ -261,5 +261,110 @@ describe('exact against an independent computation', () => {
       }),
       { seed: 36, numRuns: 1000 },
     );
+  });
+});
+
+// The judges of robust's certificates (robust-certificates.test.ts and the
+// fuzz tests assert they say true): here they must also say false, at the
+// margin, or every certificate test would pass against a judge that always
+// agrees.
+describe('sphereRootWithin and triangleTWithin decide |t − t*| ≤ E exactly', () => {
+  const ray = (e: number[], d: number[]) => new Float64Array([...e, ...d]);
+  const ball = (c: number[], R: number) => new Float64Array([...c, R]);
+  // e = (0, 0, 5), d = (0, 0, −1), the unit sphere: roots 4 (σ = −1) and 6 (σ = +1).
+  const r = ray([0, 0, 5], [0, 0, -1]),
+    unit = ball([0, 0, 0], 1);
+  const within = (sigma: 1 | -1, t: number, E: number) => sphereRootWithin(r, 0, unit, 0, sigma, t, E);
+  test('sphere, dyadic roots: at the root, on the margin, just past it, the other root', () => {
+    expect(within(-1, 4, 0)).toBe(true);
+    expect(within(1, 6, 0)).toBe(true);
+    expect(within(1, 4, 0)).toBe(false);
+    expect(within(-1, 6, 1)).toBe(false);
+    expect(within(-1, 6, 2)).toBe(true); // |6 − 4| = 2 = E: on the margin, within
+    const j = 2 ** -50;
+    for (const side of [-1, 1]) {
+      expect(within(-1, 4 + side * j, j), `4 ${side > 0 ? '+' : '−'} 2⁻⁵⁰, E = 2⁻⁵⁰`).toBe(true);
+      expect(within(-1, 4 + side * j, j / 2), `4 ${side > 0 ? '+' : '−'} 2⁻⁵⁰, E = 2⁻⁵¹`).toBe(false);
+      expect(within(1, 6 + side * j, j), `6 ${side > 0 ? '+' : '−'} 2⁻⁵⁰, E = 2⁻⁵⁰`).toBe(true);
+      expect(within(1, 6 + side * j, j / 2), `6 ${side > 0 ? '+' : '−'} 2⁻⁵⁰, E = 2⁻⁵¹`).toBe(false);
+    }
+  });
+  test('sphere, an irrational root: √2/2 lies 4.8·10⁻¹⁷ below Math.SQRT1_2', () => {
+    // From the centre along (1, 1, 0), R = 1: t = ±√2/2 = ±0.70710678118654752440…;
+    // Math.SQRT1_2 = 0.70710678118654757274… is 4.83·10⁻¹⁷ above it.
+    const rr = ray([0, 0, 0], [1, 1, 0]);
+    const w = (sigma: 1 | -1, t: number, E: number) => sphereRootWithin(rr, 0, unit, 0, sigma, t, E);
+    expect(w(1, Math.SQRT1_2, 0)).toBe(false);
+    expect(w(1, Math.SQRT1_2, 2 ** -55)).toBe(false); // 2.8·10⁻¹⁷
+    expect(w(1, Math.SQRT1_2, 2 ** -54)).toBe(true); // 5.6·10⁻¹⁷
+    expect(w(-1, -Math.SQRT1_2, 2 ** -55)).toBe(false);
+    expect(w(-1, -Math.SQRT1_2, 2 ** -54)).toBe(true);
+    expect(w(-1, Math.SQRT1_2, 2 ** -54)).toBe(false);
+  });
+  test('sphere: no real roots, invalid input, or a t or E that is not a finite non-negative number: false', () => {
+    expect(sphereRootWithin(ray([0, 5, 5], [0, 0, -1]), 0, unit, 0, -1, 5, 100)).toBe(false);
+    expect(sphereRootWithin(ray([0, 0, 5], [0, 0, 0]), 0, unit, 0, -1, 4, 100)).toBe(false);
+    expect(sphereRootWithin(r, 0, ball([0, 0, 0], -1), 0, -1, 4, 1)).toBe(false);
+    expect(sphereRootWithin(r, 0, ball([0, 0, NaN], 1), 0, -1, 4, 1)).toBe(false);
+    for (const [t, E] of [
+      [4, -1],
+      [4, NaN],
+      [4, Infinity],
+      [NaN, 1],
+      [Infinity, 1],
+    ])
+      expect(within(-1, t, E), `t = ${t}, E = ${E}`).toBe(false);
+  });
+
+  // T = (0, 0, 0), (1, 0, 0), (0, 1, 0) in z = 0, met from (¼, ¼, 1).
+  const T = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+  const tw = (e: number[], d: number[], t: number, E: number) => triangleTWithin(ray(e, d), 0, T, 0, t, E);
+  test('triangle, from above and from below: at t*, on the margin, just past it', () => {
+    for (const [e, d] of [
+      [
+        [0.25, 0.25, 1],
+        [0, 0, -1],
+      ],
+      [
+        [0.25, 0.25, -1],
+        [0, 0, 1],
+      ],
+    ]) {
+      const j = 2 ** -52;
+      expect(tw(e, d, 1, 0)).toBe(true);
+      expect(tw(e, d, 1 + j, j)).toBe(true);
+      expect(tw(e, d, 1 + j, j / 2)).toBe(false);
+      expect(tw(e, d, 1 - j / 2, j / 2)).toBe(true);
+      expect(tw(e, d, 1 - j / 2, j / 4)).toBe(false);
+    }
+  });
+  test('triangle, t* = 1/3, not a double: fl(1/3) lies 1.9·10⁻¹⁷ below it', () => {
+    for (const [e, d] of [
+      [
+        [0.25, 0.25, 1],
+        [0, 0, -3],
+      ],
+      [
+        [0.25, 0.25, -1],
+        [0, 0, 3],
+      ],
+    ]) {
+      expect(tw(e, d, 1 / 3, 0)).toBe(false);
+      expect(tw(e, d, 1 / 3, 2 ** -56)).toBe(false); // 1.4·10⁻¹⁷
+      expect(tw(e, d, 1 / 3, 2 ** -55)).toBe(true); // 2.8·10⁻¹⁷
+    }
+  });
+  test('triangle: parallel to the plane (above it or in it), a non-finite input, or a bad t or E: false', () => {
+    expect(tw([0.25, 0.25, 1], [1, 0, 0], 1, 100)).toBe(false);
+    expect(tw([0.25, 0.25, 0], [1, 0, 0], 1, 100), 'in the plane: n·(a − e) = 0 = n·d').toBe(false);
+    expect(tw([0.25, 0.25, NaN], [0, 0, -1], 1, 100)).toBe(false);
+    for (const [t, E] of [
+      [1, -1],
+      [1, NaN],
+      [1, Infinity],
+      [NaN, 1],
+      [-Infinity, 1],
+    ])
+      expect(tw([0.25, 0.25, 1], [0, 0, -1], t, E), `t = ${t}, E = ${E}`).toBe(false);
   });
 });
