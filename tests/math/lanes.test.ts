@@ -96,7 +96,12 @@ describe.each(triangleBatch)('triangle %s %s, every lane', (method, precision) =
   test('inside (β = γ = ¼): a hit at t = 1', () => {
     expect(batchTri(down(0.25, 0.25), T, o)).toEqual(all(1));
   });
-  test('on the edges and at the vertices (β = 0, γ = 0, β + γ = 1, both 0): hits', () => {
+  // The edges' midpoints and the vertices (β = 0, γ = 0, β + γ = 1, both 0), met
+  // from above (the front face) and from below (the back face: every edge function ≤ 0).
+  test.each([
+    ['above', 1],
+    ['below', -1],
+  ])('on the edges and at the vertices, from %s: hits', (_, z) => {
     for (const [x, y] of [
       [0, 0.5],
       [0.5, 0],
@@ -105,18 +110,7 @@ describe.each(triangleBatch)('triangle %s %s, every lane', (method, precision) =
       [1, 0],
       [0, 1],
     ])
-      expect(batchTri(down(x, y), T, o), `(${x}, ${y})`).toEqual(all(1));
-  });
-  test('on the edges and at the vertices from below (the back face: every edge function ≤ 0): hits', () => {
-    for (const [x, y] of [
-      [0, 0.5],
-      [0.5, 0],
-      [0.5, 0.5],
-      [0, 0],
-      [1, 0],
-      [0, 1],
-    ])
-      expect(batchTri([x, y, -1, 0, 0, 1], T, o), `(${x}, ${y})`).toEqual(all(1));
+      expect(batchTri([x, y, z, 0, 0, -z], T, o), `(${x}, ${y})`).toEqual(all(1));
   });
   test('just outside each edge (2⁻¹⁰ past it): misses', () => {
     const j = 2 ** -10;
