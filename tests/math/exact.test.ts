@@ -7,7 +7,14 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { decompose, isqrt, ratToDouble, traceSphere, traceTriangle } from '../../src/math';
-import { bitLength, sphereRootWithin, triangleTWithin } from '../../src/math/exact';
+import {
+  bitLength,
+  sphereExact,
+  sphereRootWithin,
+  triangleDegenerateExact,
+  triangleExact,
+  triangleTWithin,
+} from '../../src/math/exact';
 import { show } from './helpers';
 
 describe('ratToDouble', () => {
@@ -358,6 +365,8 @@ describe('sphereRootWithin and triangleTWithin decide |t − t*| ≤ E exactly',
     expect(tw([0.25, 0.25, 1], [1, 0, 0], 1, 100)).toBe(false);
     expect(tw([0.25, 0.25, 0], [1, 0, 0], 1, 100), 'in the plane: n·(a − e) = 0 = n·d').toBe(false);
     expect(tw([0.25, 0.25, NaN], [0, 0, -1], 1, 100)).toBe(false);
+    // ∞ read as a number would be 2¹⁰²⁴, and t* = 2¹⁰²⁴ lies within MAX_VALUE of MAX_VALUE
+    expect(tw([0.25, 0.25, Infinity], [0, 0, -1], Number.MAX_VALUE, Number.MAX_VALUE)).toBe(false);
     for (const [t, E] of [
       [1, -1],
       [1, NaN],
@@ -366,5 +375,133 @@ describe('sphereRootWithin and triangleTWithin decide |t − t*| ≤ E exactly',
       [-Infinity, 1],
     ])
       expect(tw([0.25, 0.25, 1], [0, 0, -1], t, E), `t = ${t}, E = ${E}`).toBe(false);
+  });
+});
+
+// Cases the mutation run of exact.ts (docs/mutation.md) found no test for.
+describe('exact.ts, the rest of its contract', () => {
+  /** The double after x (x finite, ≥ 0) by its bits. */
+  const next = (x: number) => {
+    const f = new Float64Array([x]);
+    const b = new BigUint64Array(f.buffer);
+    b[0] += 1n;
+    return f[0];
+  };
+  /** The sign of n/d − m·2^k (d > 0), exactly. */
+  const cmp = (n: bigint, d: bigint, x: number, half: boolean) => {
+    const [m, k] = decompose(x);
+    // x (or, with half, x + ulp/2 as 2m + 1 over 2^(1 − k)): compare n·2^K with M·d.
+    const M = half ? 2n * m + 1n : m,
+      K = half ? k - 1 : k;
+    const l = K >= 0 ? n : n << BigInt(-K),
+      r = K >= 0 ? (M * d) << BigInt(K) : M * d;
+    return l > r ? 1 : l < r ? -1 : 0;
+  };
+  test('ratToDouble is the nearest double, ties to even, from 2⁻¹⁰⁷⁴ to 2¹⁰²³ (the subnormal edge and 2⁻¹⁰²⁰ included)', () => {
+    fc.assert(
+      fc.property(
+        fc.bigInt({ min: 1n, max: (1n << 80n) - 1n }),
+        fc.bigInt({ min: 1n, max: (1n << 80n) - 1n }),
+        fc.constantFrom(-1130, -1100, -1075, -1074, -1050, -1022, -1020, -1000, 0, 1000, 1020),
+        fc.boolean(),
+        (a, b, scale, tie) => {
+          // n/d = a/b·2^scale, or, with tie, exactly halfway between two doubles near it.
+          let n = scale >= 0 ? a << BigInt(scale) : a,
+            d = scale >= 0 ? b : b << BigInt(-scale);
+          if (tie) {
+            const x0 = ratToDouble(n, d);
+            if (!Number.isFinite(x0) || x0 === 0) return;
+            const [m, k] = decompose(x0);
+            // (2m + 1)·2^(k − 1): the midpoint above x0.
+            n = k - 1 >= 0 ? (2n * m + 1n) << BigInt(k - 1) : 2n * m + 1n;
+            d = k - 1 >= 0 ? 1n : 1n << BigInt(1 - k);
+          }
+          const x = ratToDouble(n, d);
+          const msg = `${n}/${d}`;
+          if (x === Infinity) {
+            // overflow: n/d at least halfway past the largest double
+            expect(cmp(n, d, Number.MAX_VALUE, true), msg).toBeGreaterThanOrEqual(0);
+            return;
+          }
+          const up = next(x);
+          // n/d lies between the midpoints below and above x: x's lower midpoint is
+          // the one above the double before x, so check against x's own halves.
+          expect(cmp(n, d, x, true), msg).toBeLessThanOrEqual(0);
+          if (x > 0) {
+            const down = new Float64Array([x]);
+            new BigUint64Array(down.buffer)[0] -= 1n;
+            expect(cmp(n, d, down[0], true), msg).toBeGreaterThanOrEqual(0);
+            // On a tie the even one: the last bit of x's significand is 0.
+            if (cmp(n, d, down[0], true) === 0 || cmp(n, d, x, true) === 0)
+              expect(decompose(x)[0] % 2n, `${msg}: a tie goes to even`).toBe(0n);
+          }
+          expect(up).toBeGreaterThan(x);
+        },
+      ),
+      { seed: 37, numRuns: 3000 },
+    );
+  });
+  test('ratToDouble: d = 0 is NaN; a negative overflow is −∞', () => {
+    expect(ratToDouble(1n, 0n)).toBeNaN();
+    expect(ratToDouble(-(1n << 1024n), 1n)).toBe(-Infinity);
+    expect(ratToDouble(1n << 1024n, -1n)).toBe(-Infinity);
+  });
+  test('isqrt of a negative number throws a RangeError that says so', () => {
+    expect(() => isqrt(-1n)).toThrow(new RangeError('isqrt of a negative number'));
+  });
+  test('sphere steps, inputs whose common scale is a positive power of two (2⁵) and fractions (2⁻⁵⁴)', () => {
+    const tr = (e: number[], d: number[], R: number) =>
+      traceSphere(
+        { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
+        { center: { x: 0, y: 0, z: 0 }, radius: R },
+        { method: 'exact' },
+      );
+    // e = (0, 2⁵⁷, 2⁶⁰), d = (0, 0, −2⁶⁰), R = 2⁵⁸: A = 2¹²⁰, B = −2¹²¹,
+    // C = 2¹²⁰ + 2¹¹⁴ − 2¹¹⁶, B² − 4AC = 3·2²³⁶, |l| = 2⁵⁷; all exact in double.
+    const big = tr([0, 2 ** 57, 2 ** 60], [0, 0, -(2 ** 60)], 2 ** 58);
+    expect([big.A, big.B, big.C, big.discriminant, big.perpDistance, big.hit]).toEqual([
+      2 ** 120,
+      -(2 ** 121),
+      2 ** 120 + 2 ** 114 - 2 ** 116,
+      3 * 2 ** 236,
+      2 ** 57,
+      true,
+    ]);
+    // e = (0, 0.5, 2.5), d = (0, 0, −1), R = 1: A = 1, B = −5, C = 5.5, B² − 4AC = 3, |l| = 0.5.
+    const small = tr([0, 0.5, 2.5], [0, 0, -1], 1);
+    expect([small.A, small.B, small.C, small.discriminant, small.perpDistance]).toEqual([1, -5, 5.5, 3, 0.5]);
+  });
+  test('the judge at a tangent: σ = −1 and σ = +1 both name the one root', () => {
+    // e = (0, 1, 5), d = (0, 0, −1) grazes the unit sphere at t = 5 (B² − 4AC = 0).
+    const r = new Float64Array([0, 1, 5, 0, 0, -1]),
+      unit = new Float64Array([0, 0, 0, 1]);
+    for (const sigma of [-1, 1] as const) {
+      expect(sphereRootWithin(r, 0, unit, 0, sigma, 5, 0), `σ = ${sigma}`).toBe(true);
+      expect(sphereRootWithin(r, 0, unit, 0, sigma, 5 + 2 ** -50, 2 ** -51), `σ = ${sigma}`).toBe(false);
+    }
+  });
+  test('sphereExact and triangleExact count the hits of a batch', () => {
+    const rays = new Float64Array([0, 0, 5, 0, 0, -1, 0, 5, 5, 0, 0, -1, 0, 0.5, 5, 0, 0, -1]);
+    const spheres = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    const out = new Float64Array(3);
+    expect(sphereExact(rays, spheres, out, 3, 0, Infinity)).toBe(2);
+    expect(out[1]).toBe(Infinity);
+    const down = new Float64Array([0.25, 0.25, 1, 0, 0, -1, 2, 2, 1, 0, 0, -1, 0.5, 0.25, 1, 0, 0, -1]);
+    const tris = new Float64Array(27);
+    for (let k = 0; k < 3; k++) tris.set([0, 0, 0, 1, 0, 0, 0, 1, 0], 9 * k);
+    expect(triangleExact(down, tris, out, 3, 0, Infinity, false)).toBe(2);
+    expect([...out]).toEqual([1, Infinity, 1]);
+  });
+  test('triangleDegenerateExact: collinear or repeated vertices; a normal along one axis is not degenerate', () => {
+    const deg = (v: number[]) => triangleDegenerateExact(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
+    expect(deg([1, 1, 1, 2, 2, 2, 3, 3, 3])).toBe(true);
+    expect(deg([1, 2, 3, 1, 2, 3, 0, 5, -1])).toBe(true);
+    expect(deg([0.1, 0.2, 0.3, 0.1, 0.2, 0.3, 0.1, 0.2, 0.3])).toBe(true);
+    // normals (1, 0, 0), (0, 1, 0), (0, 0, 1): the triangle in a coordinate plane
+    expect(deg([5, 0, 0, 5, 1, 0, 5, 0, 1])).toBe(false);
+    expect(deg([0, 5, 0, 0, 5, 1, 1, 5, 0])).toBe(false);
+    expect(deg([0, 0, 5, 1, 0, 5, 0, 1, 5])).toBe(false);
+    // the doubles of COLLINEAR in lanes.test.ts: parallel in float64 arithmetic, not exactly
+    expect(deg([2, 1, 0.1, 1.25, 1.75, -0.9, 0.5, 2.5, -1.9])).toBe(false);
   });
 });
