@@ -61,26 +61,33 @@ describe('item 1: one viewport tall', () => {
   });
 });
 
+/**
+ * Loads the page afresh at hash: a goto that changes only the hash is a
+ * same-document navigation, and raylab.ready is still true from the last load
+ * while the new hash is being applied (a fifth fresh-clone CI run read the
+ * previous state's panels).
+ */
+async function visit(page: Page, hash: string): Promise<void> {
+  await page.goto('about:blank');
+  await page.goto(base + hash);
+  await ready(page);
+}
+
 describe('item 3 and the eye panel: what embed and step mode show', () => {
   test('embed shows the key strip only; step mode the current step’s panel only; the eye only with view=eye in embed', async () => {
     const { page } = await openPage(browser, base + '#embed=1', 960, 540);
     expect(await shownPanels(page)).toEqual(['strip']);
-    await page.goto(base + '#step=3');
-    await ready(page);
+    await visit(page, '#step=3');
     expect(await shownPanels(page)).toEqual(['sphere']);
-    await page.goto(base + '#step=9&view=eye');
-    await ready(page);
+    await visit(page, '#step=9&view=eye');
     expect(await shownPanels(page)).toEqual(['triangle']);
-    await page.goto(base + '#step=6&embed=1');
-    await ready(page);
+    await visit(page, '#step=6&embed=1');
     expect(await shownPanels(page)).toEqual(['sphere']);
-    await page.goto(base + '#embed=1&view=eye');
-    await ready(page);
+    await visit(page, '#embed=1&view=eye');
     expect(await shownPanels(page)).toEqual(['strip', 'eye']);
     // every deck figure (embed, with or without step)
     for (const hash of ['#view=sphere&step=6&embed=1', '#view=sphere&embed=1', '#view=triangle&embed=1']) {
-      await page.goto(base + hash);
-      await ready(page);
+      await visit(page, hash);
       const shown = await shownPanels(page);
       expect(shown, hash).not.toContain('cracks');
       expect(shown, hash).not.toContain('eye');
