@@ -380,13 +380,6 @@ describe('sphereRootWithin and triangleTWithin decide |t − t*| ≤ E exactly',
 
 // Cases the mutation run of exact.ts (docs/mutation.md) found no test for.
 describe('exact.ts, the rest of its contract', () => {
-  /** The double after x (x finite, ≥ 0) by its bits. */
-  const next = (x: number) => {
-    const f = new Float64Array([x]);
-    const b = new BigUint64Array(f.buffer);
-    b[0] += 1n;
-    return f[0];
-  };
   /** The sign of n/d − m·2^k (d > 0), exactly. */
   const cmp = (n: bigint, d: bigint, x: number, half: boolean) => {
     const [m, k] = decompose(x);
@@ -397,7 +390,7 @@ describe('exact.ts, the rest of its contract', () => {
       r = K >= 0 ? (M * d) << BigInt(K) : M * d;
     return l > r ? 1 : l < r ? -1 : 0;
   };
-  test('ratToDouble is the nearest double, ties to even, from 2⁻¹⁰⁷⁴ to 2¹⁰²³ (the subnormal edge and 2⁻¹⁰²⁰ included)', () => {
+  test('ratToDouble is the nearest double, ties to even: 80-bit fractions scaled by 2⁻¹¹³⁰ … 2¹⁰²⁰ (underflow to 0, the subnormals and their edge, overflow to ∞)', () => {
     fc.assert(
       fc.property(
         fc.bigInt({ min: 1n, max: (1n << 80n) - 1n }),
@@ -423,7 +416,6 @@ describe('exact.ts, the rest of its contract', () => {
             expect(cmp(n, d, Number.MAX_VALUE, true), msg).toBeGreaterThanOrEqual(0);
             return;
           }
-          const up = next(x);
           // n/d lies between the midpoints below and above x: x's lower midpoint is
           // the one above the double before x, so check against x's own halves.
           expect(cmp(n, d, x, true), msg).toBeLessThanOrEqual(0);
@@ -435,7 +427,6 @@ describe('exact.ts, the rest of its contract', () => {
             if (cmp(n, d, down[0], true) === 0 || cmp(n, d, x, true) === 0)
               expect(decompose(x)[0] % 2n, `${msg}: a tie goes to even`).toBe(0n);
           }
-          expect(up).toBeGreaterThan(x);
         },
       ),
       { seed: 37, numRuns: 3000 },
