@@ -50,6 +50,24 @@ export async function openPage(
   return { page, log };
 }
 
+/**
+ * Loads url afresh in a page that already shows raylab, and waits until it is
+ * ready. A goto that changes only the hash is a same-document navigation:
+ * raylab.ready is still true from the last load while the new hash is being
+ * applied, so a test could read the previous state's panels (a fifth
+ * fresh-clone CI run did). Going by about:blank makes it a new document.
+ */
+export async function revisit(page: Page, url: string): Promise<void> {
+  await page.goto('about:blank');
+  await page.goto(url);
+  await page.waitForFunction(
+    () => (window as unknown as { raylab?: { ready: boolean } }).raylab?.ready === true,
+    null,
+    { timeout: 20_000 },
+  );
+  await settle(page);
+}
+
 /** Waits for two animation frames, so a scheduled update has run. */
 export async function settle(page: Page): Promise<void> {
   await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));

@@ -6,7 +6,7 @@ import { mkdirSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, inject, test } from 'vitest';
 import type { Browser, Frame, Page } from 'playwright-core';
 import { traceTriangle } from '../../src/math';
-import { launch, openPage, pageState, settle } from './browser';
+import { launch, openPage, pageState, revisit, settle } from './browser';
 
 const base = inject('baseUrl');
 let browser: Browser;
@@ -61,17 +61,8 @@ describe('item 1: one viewport tall', () => {
   });
 });
 
-/**
- * Loads the page afresh at hash: a goto that changes only the hash is a
- * same-document navigation, and raylab.ready is still true from the last load
- * while the new hash is being applied (a fifth fresh-clone CI run read the
- * previous state's panels).
- */
-async function visit(page: Page, hash: string): Promise<void> {
-  await page.goto('about:blank');
-  await page.goto(base + hash);
-  await ready(page);
-}
+/** Loads the page afresh at hash (revisit: not a same-document hash change). */
+const visit = (page: Page, hash: string) => revisit(page, base + hash);
 
 describe('item 3 and the eye panel: what embed and step mode show', () => {
   test('embed shows the key strip only; step mode the current step’s panel only; the eye only with view=eye in embed', async () => {
@@ -304,8 +295,7 @@ describe('item 5: labels never overlap', () => {
       expect(ids.length).toBeGreaterThanOrEqual(12);
       let checked = 0;
       for (const mode of ['', 'lecture=1', 'embed=1']) {
-        await page.goto(base + '#' + mode);
-        await ready(page);
+        await revisit(page, base + '#' + mode);
         for (const id of ids) {
           await pick(page, 'data-preset', id);
           await settle(page);

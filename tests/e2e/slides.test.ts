@@ -5,7 +5,7 @@ import { readFileSync, statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, test } from 'vitest';
 import type { Browser, Frame, Page } from 'playwright-core';
-import { handleScreen, launch, openPage, pageState, settle } from './browser';
+import { handleScreen, launch, openPage, pageState, revisit, settle } from './browser';
 
 const base = inject('baseUrl');
 const single = 'file://' + resolve('dist-single/index.html');
@@ -113,8 +113,7 @@ describe('step mode', () => {
     await settle(page);
     expect(await page.evaluate(() => location.hash)).toContain('step=3');
     // the triangle's steps replace the sphere's panel
-    await page.goto(base + '#step=9');
-    await ready(page);
+    await revisit(page, base + '#step=9');
     expect(await page.locator('[data-panel="triangle"] .matrix').isVisible()).toBe(true);
     expect(await page.locator('[data-panel="sphere"]').isVisible()).toBe(false);
     await page.close();
