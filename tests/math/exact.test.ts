@@ -462,6 +462,21 @@ describe('exact.ts, the rest of its contract', () => {
     const small = tr([0, 0.5, 2.5], [0, 0, -1], 1);
     expect([small.A, small.B, small.C, small.discriminant, small.perpDistance]).toEqual([1, -5, 5.5, 3, 0.5]);
   });
+  test('|l| where the integers’ common scale drops or needs bits: a direction of 2⁻⁶⁰, a significand of 53 ones at 2⁶⁰', () => {
+    const tr = (e: number[], d: number[], R: number) =>
+      traceSphere(
+        { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
+        { center: { x: 0, y: 0, z: 0 }, radius: R },
+        { method: 'exact' },
+      );
+    // Scale 2⁻⁶⁰ (d = (0, 0, −2⁻⁶⁰), e's x = 2⁻⁶⁰ the smallest inputs): A·ff − h² is
+    // the integer 1, which a right shift by 120 would turn into 0. |l| = 2⁻⁶⁰.
+    expect(tr([2 ** -60, 0, 2.5], [0, 0, -(2 ** -60)], 1).perpDistance).toBe(2 ** -60);
+    // Scale 2⁶⁰ (d's z = −(2⁵³ − 1)·2⁶⁰ the smallest exponent): A is (2⁵³ − 1)², which
+    // a right shift by 120 would turn into 0 (and |l| into NaN). |l| = 2¹²⁰.
+    const wide = tr([2 ** 120, 0, 2 ** 125], [0, 0, -(2 ** 53 - 1) * 2 ** 60], 2 ** 123);
+    expect([wide.perpDistance, wide.hit]).toEqual([2 ** 120, true]);
+  });
   test('the judge at a tangent: σ = −1 and σ = +1 both name the one root', () => {
     // e = (0, 1, 5), d = (0, 0, −1) grazes the unit sphere at t = 5 (B² − 4AC = 0).
     const r = new Float64Array([0, 1, 5, 0, 0, -1]),
