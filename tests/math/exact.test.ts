@@ -477,6 +477,25 @@ describe('exact.ts, the rest of its contract', () => {
     const wide = tr([2 ** 120, 0, 2 ** 125], [0, 0, -(2 ** 53 - 1) * 2 ** 60], 2 ** 123);
     expect([wide.perpDistance, wide.hit]).toEqual([2 ** 120, true]);
   });
+  test('a root 2⁻⁴⁰⁷ from a rounding midpoint takes Ziv’s second step (the first bracket, 2⁻³³⁷ wide, straddles the midpoint)', () => {
+    // d = (0, 0, −1), c = (0, 0, −1), e = (x, 0, z): t = f_z ∓ √(R² − x²) with f_z = z + 1.
+    // √(R² − x²) = R − x²/(2R) − x⁴/(8R³) − …, so with x = 2¹²⁴ and R = 2³⁰⁰ the front
+    // root is t0 = 1 + 2⁻⁵³ + 2⁻⁴⁰⁷ + …: just above the midpoint of 1 and 1 + 2⁻⁵², so it
+    // rounds up. The first bracket (k = 128 + bitLength(A) = 233 bits, A = 2¹⁰⁴) is
+    // 2⁻³³⁷ wide and holds the midpoint: its ends round apart, and only k = 466 decides.
+    const tr = (z: number, R: number) =>
+      traceSphere(
+        { origin: { x: 2 ** 124, y: 0, z }, direction: { x: 0, y: 0, z: -1 } },
+        { center: { x: 0, y: 0, z: -1 }, radius: R },
+        { method: 'exact' },
+      );
+    const front = tr(2 ** 300, 2 ** 300);
+    expect([front.t0, front.t]).toEqual([1 + 2 ** -52, 1 + 2 ** -52]);
+    // From inside (z = −2³⁰¹, R = 2³⁰¹): the back root t1 = 1 − 2⁻⁵⁴ − 2⁻⁴¹⁰ − … lies just
+    // below the midpoint of 1 − 2⁻⁵³ and 1, and rounds down.
+    const back = tr(-(2 ** 301), 2 ** 301);
+    expect([back.t1, back.t]).toEqual([1 - 2 ** -53, 1 - 2 ** -53]);
+  }, 10_000);
   test('the judge at a tangent: σ = −1 and σ = +1 both name the one root', () => {
     // e = (0, 1, 5), d = (0, 0, −1) grazes the unit sphere at t = 5 (B² − 4AC = 0).
     const r = new Float64Array([0, 1, 5, 0, 0, -1]),
