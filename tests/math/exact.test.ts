@@ -69,13 +69,16 @@ describe('decompose, isqrt, bitLength', () => {
   });
 });
 
+/** The exact method's trace of the ray e + t·d against the sphere (c, R). */
+const exactTrace = (e: number[], d: number[], c: number[], R: number, tMin?: number) =>
+  traceSphere(
+    { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
+    { center: { x: c[0], y: c[1], z: c[2] }, radius: R },
+    { method: 'exact', tMin },
+  );
+
 describe('exact sphere, hand-known', () => {
-  const tr = (e: number[], d: number[], c: number[], R: number, tMin?: number) =>
-    traceSphere(
-      { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
-      { center: { x: c[0], y: c[1], z: c[2] }, radius: R },
-      { method: 'exact', tMin },
-    );
+  const tr = exactTrace;
   test('from the centre of a unit sphere along (1,1,0): t = ±√2/2, correctly rounded', () => {
     // A = 2, h = 0, C = −1, h² − AC = 2: t = ±√2/2 = ±Math.SQRT1_2 (a correctly rounded constant)
     const x = tr([0, 0, 0], [1, 1, 0], [0, 0, 0], 1);
@@ -441,12 +444,7 @@ describe('exact.ts, the rest of its contract', () => {
     expect(() => isqrt(-1n)).toThrow(new RangeError('isqrt of a negative number'));
   });
   test('sphere steps, inputs whose common scale is a positive power of two (2⁵) and fractions (2⁻⁵⁴)', () => {
-    const tr = (e: number[], d: number[], R: number) =>
-      traceSphere(
-        { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
-        { center: { x: 0, y: 0, z: 0 }, radius: R },
-        { method: 'exact' },
-      );
+    const tr = (e: number[], d: number[], R: number) => exactTrace(e, d, [0, 0, 0], R);
     // e = (0, 2⁵⁷, 2⁶⁰), d = (0, 0, −2⁶⁰), R = 2⁵⁸: A = 2¹²⁰, B = −2¹²¹,
     // C = 2¹²⁰ + 2¹¹⁴ − 2¹¹⁶, B² − 4AC = 3·2²³⁶, |l| = 2⁵⁷; all exact in double.
     const big = tr([0, 2 ** 57, 2 ** 60], [0, 0, -(2 ** 60)], 2 ** 58);
@@ -463,12 +461,7 @@ describe('exact.ts, the rest of its contract', () => {
     expect([small.A, small.B, small.C, small.discriminant, small.perpDistance]).toEqual([1, -5, 5.5, 3, 0.5]);
   });
   test('|l| where the integers’ common scale drops or needs bits: a direction of 2⁻⁶⁰, a significand of 53 ones at 2⁶⁰', () => {
-    const tr = (e: number[], d: number[], R: number) =>
-      traceSphere(
-        { origin: { x: e[0], y: e[1], z: e[2] }, direction: { x: d[0], y: d[1], z: d[2] } },
-        { center: { x: 0, y: 0, z: 0 }, radius: R },
-        { method: 'exact' },
-      );
+    const tr = (e: number[], d: number[], R: number) => exactTrace(e, d, [0, 0, 0], R);
     // Scale 2⁻⁶⁰ (d = (0, 0, −2⁻⁶⁰), e's x = 2⁻⁶⁰ the smallest inputs): A·ff − h² is
     // the integer 1, which a right shift by 120 would turn into 0. |l| = 2⁻⁶⁰.
     expect(tr([2 ** -60, 0, 2.5], [0, 0, -(2 ** -60)], 1).perpDistance).toBe(2 ** -60);
@@ -483,12 +476,7 @@ describe('exact.ts, the rest of its contract', () => {
     // root is t0 = 1 + 2⁻⁵³ + 2⁻⁴⁰⁷ + …: just above the midpoint of 1 and 1 + 2⁻⁵², so it
     // rounds up. The first bracket (k = 128 + bitLength(A) = 233 bits, A = 2¹⁰⁴) is
     // 2⁻³³⁷ wide and holds the midpoint: its ends round apart, and only k = 466 decides.
-    const tr = (z: number, R: number) =>
-      traceSphere(
-        { origin: { x: 2 ** 124, y: 0, z }, direction: { x: 0, y: 0, z: -1 } },
-        { center: { x: 0, y: 0, z: -1 }, radius: R },
-        { method: 'exact' },
-      );
+    const tr = (z: number, R: number) => exactTrace([2 ** 124, 0, z], [0, 0, -1], [0, 0, -1], R);
     const front = tr(2 ** 300, 2 ** 300);
     expect([front.t0, front.t]).toEqual([1 + 2 ** -52, 1 + 2 ** -52]);
     // From inside (z = −2³⁰¹, R = 2³⁰¹): the back root t1 = 1 − 2⁻⁵⁴ − 2⁻⁴¹⁰ − … lies just
