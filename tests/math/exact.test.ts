@@ -326,6 +326,31 @@ describe('sphereRootWithin and triangleTWithin decide |t − t*| ≤ E exactly',
       expect(within(-1, t, E), `t = ${t}, E = ${E}`).toBe(false);
   });
 
+  test('sphere and triangle: t = ∞ is not a root at 2¹⁰²⁴ (∞’s bits read as a number are 2¹⁰²⁴)', () => {
+    // e = 0, d = (0, 0, ½), c = (0, 0, 1.5·2¹⁰²²), R = 2¹⁰²¹: roots 2¹⁰²³ and 2¹⁰²⁴ exactly.
+    const far = ray([0, 0, 0], [0, 0, 0.5]),
+      big = ball([0, 0, 1.5 * 2 ** 1022], 2 ** 1021);
+    expect(sphereRootWithin(far, 0, big, 0, -1, 2 ** 1023, 0)).toBe(true);
+    expect(sphereRootWithin(far, 0, big, 0, 1, Number.MAX_VALUE, 2 ** 971)).toBe(true);
+    expect(sphereRootWithin(far, 0, big, 0, 1, Infinity, 0)).toBe(false);
+    // the plane z = 2¹⁰²³, met at t* = 2¹⁰²⁴
+    const high = new Float64Array([-1, -1, 2 ** 1023, 2, -1, 2 ** 1023, -1, 2, 2 ** 1023]);
+    expect(triangleTWithin(far, 0, high, 0, Number.MAX_VALUE, 2 ** 971)).toBe(true);
+    expect(triangleTWithin(far, 0, high, 0, Infinity, 0)).toBe(false);
+  });
+
+  test('the exact triangle trace: front face only for det > 0 (a parallel ray, det = 0, is neither front nor a hit)', () => {
+    const tr = (d: number[]) =>
+      traceTriangle(
+        { origin: { x: 0.25, y: 0.25, z: 1 }, direction: { x: d[0], y: d[1], z: d[2] } },
+        { a: { x: 0, y: 0, z: 0 }, b: { x: 1, y: 0, z: 0 }, c: { x: 0, y: 1, z: 0 } },
+        { method: 'exact' },
+      );
+    const parallel = tr([1, 0, 0]);
+    expect([parallel.det, parallel.frontFace, parallel.hit]).toEqual([0, false, false]);
+    expect([tr([0, 0, -1]).frontFace, tr([0, 0, 1]).frontFace]).toEqual([true, false]);
+  });
+
   // T = (0, 0, 0), (1, 0, 0), (0, 1, 0) in z = 0, met from (¼, ¼, 1).
   const T = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
   const tw = (e: number[], d: number[], t: number, E: number) => triangleTWithin(ray(e, d), 0, T, 0, t, E);
