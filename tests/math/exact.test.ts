@@ -535,6 +535,8 @@ describe('exact.ts, the rest of its contract', () => {
     expect(deg([1, 1, 1, 2, 2, 2, 3, 3, 3])).toBe(true);
     expect(deg([1, 2, 3, 1, 2, 3, 0, 5, -1])).toBe(true);
     expect(deg([0.1, 0.2, 0.3, 0.1, 0.2, 0.3, 0.1, 0.2, 0.3])).toBe(true);
+    // all three at the origin: every coordinate 0, so no common scale to take from them
+    expect(deg([0, 0, 0, 0, 0, 0, 0, 0, 0])).toBe(true);
     // normals (1, 0, 0), (0, 1, 0), (0, 0, 1): the triangle in a coordinate plane
     expect(deg([5, 0, 0, 5, 1, 0, 5, 0, 1])).toBe(false);
     expect(deg([0, 5, 0, 0, 5, 1, 1, 5, 0])).toBe(false);
