@@ -103,6 +103,16 @@ test('the count is the smallest the arrays hold, and out beyond it is untouched'
   const out = new Float64Array([7, 7, 7]);
   expect(intersectSpheres(rays, spheres, out)).toBe(1);
   expect([...out]).toEqual([4, 7, 7]);
+  // one ray for two spheres, and one ray for two triangles: the rays set the count
+  const ray = new Float64Array([0, 0, 5, 0, 0, -1]);
+  const two = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1]);
+  const out2 = new Float64Array([7, 7, 7]);
+  expect(intersectSpheres(ray, two, out2)).toBe(1);
+  expect([...out2]).toEqual([4, 7, 7]);
+  const tris = new Float64Array([-1, -1, 0, 2, -1, 0, -1, 2, 0, -1, -1, 0, 2, -1, 0, -1, 2, 0]);
+  const out3 = new Float64Array([7, 7, 7]);
+  expect(intersectTriangles(ray, tris, out3)).toBe(1);
+  expect([...out3]).toEqual([5, 7, 7]);
 });
 
 test('tMin / tMax are honoured by the kernels', () => {

@@ -141,8 +141,14 @@ test('an unknown method or precision, or a combination that does not exist, thro
   expect(tm({ method: 'mollertrumbore' })).toThrow(
     /unknown triangle method 'mollertrumbore' \(one of cramer, moller-trumbore, watertight, robust, exact\)/,
   );
-  // a prototype key is not a method
+  // a prototype key is not a method, and neither is an object that reads as one
   expect(sm({ method: 'toString' })).toThrow(/unknown sphere method/);
+  expect(sm({ method: { toString: () => 'stable' } })).toThrow(RangeError);
+  expect(tm({ method: new String('cramer') })).toThrow(RangeError);
+  // the registry's lookups: an unknown method has no precisions
+  expect(precisionsOf('sphere', 'magic')).toEqual([]);
+  expect(precisionsOf('triangle', 'toString')).toEqual([]);
+  expect(precisionsOf('sphere', 'stable')).toEqual(['float64', 'float32']);
   const rays = new Float64Array(goodSphere.slice(0, 6)),
     spheres = new Float64Array(goodSphere.slice(6)),
     tris = new Float64Array(goodTri.slice(6)),
