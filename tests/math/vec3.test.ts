@@ -20,7 +20,7 @@ test('vec3 defaults to the origin; set and copy write into out and return it', (
 test('dot, sub and length by hand', () => {
   const u = vec3(1, 2, 3),
     v = vec3(4, -5, 6);
-  expect(dot(u, v)).toBe(1 * 4 - 2 * 5 + 3 * 6); // 12
+  expect(dot(u, v)).toBe(12); // 1·4 + 2·(−5) + 3·6
   expect(dot(vec3(2, 0, 0), vec3(3, 0, 0))).toBe(6);
   const out = vec3();
   expect(sub(out, u, v)).toBe(out);
