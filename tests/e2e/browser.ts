@@ -39,14 +39,7 @@ export async function openPage(
   });
   page.on('pageerror', (e) => log.errors.push(`pageerror: ${e.message}`));
   await page.goto(url);
-  await page.waitForFunction(
-    () => (window as unknown as { raylab?: { ready: boolean } }).raylab?.ready === true,
-    null,
-    {
-      timeout: 20_000,
-    },
-  );
-  await settle(page);
+  await whenReady(page);
   return { page, log };
 }
 
@@ -60,6 +53,11 @@ export async function openPage(
 export async function revisit(page: Page, url: string): Promise<void> {
   await page.goto('about:blank');
   await page.goto(url);
+  await whenReady(page);
+}
+
+/** Waits until raylab says it is ready (up to 20 s), then two frames. */
+async function whenReady(page: Page): Promise<void> {
   await page.waitForFunction(
     () => (window as unknown as { raylab?: { ready: boolean } }).raylab?.ready === true,
     null,

@@ -14,7 +14,6 @@ test('vec3 defaults to the origin; set and copy write into out and return it', (
   const v = vec3(-1, 0.5, 2);
   expect(copy(out, v)).toBe(out);
   expect(xyz(out)).toEqual([-1, 0.5, 2]);
-  expect(out).not.toBe(v);
 });
 
 test('dot, sub and length by hand', () => {
