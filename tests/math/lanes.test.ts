@@ -64,6 +64,20 @@ describe.each(sphereBatch)('sphere %s %s, every lane', (method, precision) => {
     const zero = method === 'textbook' ? -0 : 0;
     expect(batch([1, 0, 0, 0, 0, -1], unit, { method, precision, tMin: 0 })).toEqual(Array(N).fill(zero));
   });
+  test("a tangent at the scale of stable's filter floors: a hit at t = 2^(p − a), not ruled out", () => {
+    // e = (−2^p, R, 0), d = (2^a, 0, 0), R = 2^(p−2), centre 0: h = −2^(a+p),
+    // A = 2^(2a), C = 2^(2p) (R² cancels exactly), so h² − AC = 0 exactly and
+    // the double root is −h/A = 2^(p−a). Chosen so that A·|f|²·slack in stable's
+    // pass-1 bound (sphere.ts) is below its floor TINY while A exceeds TINY_A:
+    // float64 a = −200, p = −228 (A·|f|²·2⁻⁴⁷ ≈ 2⁻⁹⁰³ < 2⁻⁹⁰⁰); float32 a = −10,
+    // p = −12 (≈ 2⁻⁶² < 2⁻⁶⁰). The bound's floors, A·TINY + TINY, must then
+    // both be added: with one subtracted it turns negative and the filter rules
+    // out this ray with D = 0.
+    const [a, p] = precision === 'float32' ? [-10, -12] : [-200, -228];
+    const R = 2 ** (p - 2);
+    const t = batch([-(2 ** p), R, 0, 2 ** a, 0, 0], [0, 0, 0, R], { method, precision, tMin: 0 });
+    expect(t).toEqual(Array(N).fill(2 ** (p - a)));
+  });
 });
 
 /** N copies of one ray and triangle, through the batch; every t. */
