@@ -32,31 +32,9 @@
 // the batch without the `if (s !== undefined)` steps, whose values V8 would
 // otherwise keep on the stack for every ray (textbook +14%, measured).
 
-import { bit } from '../../src/math/bits';
 import type { SphereKernel } from '../../src/math/registry';
 import type { SphereSteps } from '../../src/math/types';
 import { F32 } from './markers';
-
-/**
- * The validity test of validate.ts (sphereInputCode === OK) as 0/1 without
- * branches, for robust.ts (these kernels need less: see the top of this
- * file): every input finite, d·d in (0, ∞), r > 0. x·0 is 0 for finite x
- * and NaN otherwise; A·0 === 0 and A > 0 say d is finite, nonzero and d·d
- * neither overflows nor underflows.
- */
-export function validBits(
-  ox: number,
-  oy: number,
-  oz: number,
-  cx: number,
-  cy: number,
-  cz: number,
-  r: number,
-  A: number,
-): number {
-  const z = ox * 0 + oy * 0 + (oz * 0 + cx * 0) + (cy * 0 + cz * 0 + (A * 0 + r * 0));
-  return bit(z === 0) & bit(r > 0) & bit(A > 0);
-}
 
 /** Rays per block of stable's two passes (the survivors' indices fit in SURVIVORS). */
 const BLOCK = 256;

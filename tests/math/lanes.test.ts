@@ -64,6 +64,17 @@ describe.each(sphereBatch)('sphere %s %s, every lane', (method, precision) => {
     const zero = method === 'textbook' ? -0 : 0;
     expect(batch([1, 0, 0, 0, 0, -1], unit, { method, precision, tMin: 0 })).toEqual(Array(N).fill(zero));
   });
+  test('tMax below the near root: a miss, though both roots (4, 6) are real and past tMin', () => {
+    expect(batch(e, unit, { method, precision, tMin: 0, tMax: 3.5 })).toEqual(Array(N).fill(Infinity));
+  });
+  test('the origin on the sphere, the ray leaving it: the root at the origin is +0, not −0', () => {
+    // e = (1, 0, 0), d = (1, 0, 0): C = 0, roots −2 and 0. Stable's q = −(h + √·)
+    // is −2 < 0, so C/q is −0; the kernels add +0 to read it as +0, as
+    // textbook's (−B + √(B² − 4AC))/2A = (−2 + 2)/2 gives it. toEqual tells −0 from +0.
+    const t = batch([1, 0, 0, 1, 0, 0], unit, { method, precision, tMin: 0 });
+    expect(t).toEqual(Array(N).fill(0));
+    expect(t.every((x) => Object.is(x, 0))).toBe(true);
+  });
   test("a tangent at the scale of stable's filter floors: a hit at t = 2^(p − a), not ruled out", () => {
     // e = (−2^p, R, 0), d = (2^a, 0, 0), R = 2^(p−2), centre 0: h = −2^(a+p),
     // A = 2^(2a), C = 2^(2p) (R² cancels exactly), so h² − AC = 0 exactly and
