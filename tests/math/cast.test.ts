@@ -504,3 +504,47 @@ describe('scratch', () => {
     expect(h.t[2]).toBe(123);
   });
 });
+
+describe('what castRays leaves alone', () => {
+  // The unit sphere at the origin and a triangle in the plane z = −3 (a = (−2, −2, −3),
+  // b = (2, −2, −3), c = (−2, 2, −3)); rays straight down from z = 5.
+  const scene: CastScene = {
+    spheres: new Float64Array([0, 0, 0, 1]),
+    triangles: new Float64Array([-2, -2, -3, 2, -2, -3, -2, 2, -3]),
+  };
+  test('a RangeError for the method leaves hits as they were (checked before anything is written)', () => {
+    for (const o of [{ sphereMethod: 'exact' }, { triangleMethod: 'exact' }]) {
+      const h = createCastHits(1);
+      h.t[0] = 7;
+      h.primitive[0] = 3;
+      expect(() => castRays(new Float64Array([0, 0, 5, 0, 0, -1]), scene, h, o as CastOptions)).toThrow(RangeError);
+      expect([h.t[0], h.primitive[0]]).toEqual([7, 3]);
+    }
+  });
+  test('barycentrics: false gives t and the primitive but leaves β, γ NaN', () => {
+    // (0.5, −1, 5) misses the sphere (0.25 + 1 > 1) and meets the triangle at t = 8:
+    // (0.5, −1) − a = (2.5, 1) = β·(4, 0) + γ·(0, 4), β = 0.625, γ = 0.25.
+    const rays = new Float64Array([0.5, -1, 5, 0, 0, -1]);
+    const h = createCastHits(1);
+    expect(castRays(rays, scene, h, { barycentrics: false })).toBe(1);
+    expect([h.t[0], h.primitive[0], h.beta[0], h.gamma[0]]).toEqual([8, 1, NaN, NaN]);
+    castRays(rays, scene, h);
+    expect([h.beta[0], h.gamma[0]]).toEqual([0.625, 0.25]);
+  });
+  test('hits longer than the rays: only as many entries as rays are written', () => {
+    const h = createCastHits(4);
+    h.t.fill(123);
+    expect(castRays(new Float64Array([0, 0, 5, 0, 0, -1]), scene, h)).toBe(1);
+    expect([...h.t]).toEqual([4, 123, 123, 123]);
+  });
+  test.each(COMBOS)("a back face, not culled: %s / %s %s gives the trace's β, γ", (sm, tm, precision) => {
+    // from below, z = −5 up: the triangle's back face at t = 2, before the sphere
+    const rays = new Float64Array([0.5, -1, -5, 0, 0, 1]);
+    const h = createCastHits(1);
+    const o = { sphereMethod: sm, triangleMethod: tm, precision };
+    castRays(rays, scene, h, o);
+    const want = byTrace(rays, 0, scene, o);
+    expect([h.t[0], h.primitive[0], h.beta[0], h.gamma[0]]).toEqual([want.t, want.prim, want.beta, want.gamma]);
+    expect(h.primitive[0]).toBe(1);
+  });
+});
