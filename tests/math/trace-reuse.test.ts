@@ -9,9 +9,8 @@ import { describe, expect, test } from 'vitest';
 import {
   createSphereTrace,
   createTriangleTrace,
-  hasPrecision,
   methodsOf,
-  PRECISIONS,
+  precisionsOf,
   type Precision,
   type Ray,
   type Sphere,
@@ -58,12 +57,9 @@ const TRIANGLE_CASES: [string, Ray, Triangle, TriangleOptions][] = [
   ['past tMax', ray([0.25, 0.25, 1], [0, 0, -1]), T, { tMax: 0.5 }],
 ];
 
+/** Every method with each precision it exists in, from the registry. */
 function combos<M extends string>(kind: 'sphere' | 'triangle'): [M, Precision][] {
-  return PRECISIONS.flatMap((p) =>
-    methodsOf(kind)
-      .filter((m) => hasPrecision(kind, m, p))
-      .map((m) => [m as M, p] as [M, Precision]),
-  );
+  return methodsOf(kind).flatMap((m) => precisionsOf(kind, m).map((p): [M, Precision] => [m as M, p]));
 }
 
 describe.each(combos<SphereMethod>('sphere'))(
