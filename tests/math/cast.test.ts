@@ -467,6 +467,22 @@ describe('scratch', () => {
     }
   });
 
+  test("a later sphere's copy is checked against its own coordinates, not its neighbour's", () => {
+    // Sphere 1 (base 4 in the packed list) changes only its radius, 2 → 3. Its old
+    // copy (5, 1, 0, 2) happens to equal sphere 0's numbers read backwards from
+    // index 4 (5, then R0 = 1, cz0 = 0, cy0 = 2): a comparison that read
+    // prims[base − q] would keep the stale radius.
+    const scratch = createCastScratch();
+    const rays = new Float64Array([5, 1, 10, 0, 0, -1]);
+    const h = createCastHits(1);
+    const before: CastScene = { spheres: new Float64Array([0, 2, 0, 1, 5, 1, 0, 2]), triangles: new Float64Array(0) };
+    castRays(rays, before, h, { scratch });
+    expect([h.primitive[0], h.t[0]]).toEqual([1, 8]);
+    const after: CastScene = { spheres: new Float64Array([0, 2, 0, 1, 5, 1, 0, 3]), triangles: new Float64Array(0) };
+    castRays(rays, after, h, { scratch });
+    expect([h.primitive[0], h.t[0]]).toEqual([1, 7]);
+  });
+
   test('more rays than last time: the copies grow to cover them', () => {
     const scratch = createCastScratch();
     const scene: CastScene = {
