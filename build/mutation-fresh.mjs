@@ -8,7 +8,19 @@
 //   current  the same text: the score shown is this code's;
 //   stale    the file has changed since (a kernel change without a re-run):
 //            the score shown is the old code's, and says so;
+//   part run the file is current, but only some of its lines have been
+//            mutated so far (docs/mutation/partial.json lists them): the
+//            score shown is for those lines' mutants only.
 //   not run  no run on record covers the file.
+//
+// A long kernel file can be run in parts, `npm run mutate -- --mutate
+// src/math/robust.ts:1-400`: Stryker's incremental mode keeps the results of
+// the mutants outside the range from earlier runs (its IncrementalDiffer
+// re-adds every old mutant that is outside the mutated scope), so the parts
+// add up across runs and sessions. docs/mutation/partial.json records which
+// lines have been run; this script checks that every recorded mutant of the
+// file lies in those lines, and the entry is removed once the file has been
+// run whole.
 //
 // The table between the freshness markers in docs/mutation.md is written by
 // `--write` from those facts. Without `--write` (CI, via .ci/mutation-fresh)
@@ -19,7 +31,7 @@
 // change (re-run: the incremental file makes that quick). Why not fail on every
 // stale file: a full run takes hours on two cores (docs/mutation.md), so a gate
 // on it would stop every kernel change from landing for hours.
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { score } from './mutation-summary.mjs';
 
 export const KERNELS = [
@@ -36,6 +48,7 @@ export const KERNELS = [
 const GOAL = 85;
 const DOC = 'docs/mutation.md';
 const INCREMENTAL = 'docs/mutation/stryker-incremental.json';
+const PARTIAL = 'docs/mutation/partial.json';
 const BEGIN = '<!-- freshness:begin (node build/mutation-fresh.mjs --write) -->';
 const END = '<!-- freshness:end -->';
 
@@ -45,7 +58,11 @@ function table() {
     '| kernel file | mutation result | score | killed / valid | goal (≥ 85%) |',
     '| --- | --- | ---: | ---: | --- |',
   ];
-  const counts = { current: 0, stale: 0, 'not run': 0 };
+  const counts = { current: 0, stale: 0, 'part run': 0, 'not run': 0 };
+  /** @type {Record<string, [number, number][]>} file → line ranges run (1-based, inclusive) */
+  const parts = existsSync(PARTIAL) ? JSON.parse(readFileSync(PARTIAL, 'utf8')).files : {};
+  for (const path of Object.keys(parts))
+    if (!KERNELS.includes(path)) throw new Error(`${PARTIAL}: ${path} is not a kernel file`);
   for (const path of KERNELS) {
     const f = files[path];
     let src;
@@ -59,16 +76,31 @@ function table() {
       rows.push(`| ${path} | not run | — | — | — |`);
       continue;
     }
-    const state = f.source === src ? 'current' : 'stale';
+    const ranges = parts[path];
+    const state = f.source !== src ? 'stale' : ranges ? 'part run' : 'current';
     counts[state]++;
     const s = score(f.mutants);
+    if (state === 'part run') {
+      // Stryker's lines are 0-based.
+      const outside = f.mutants.filter(
+        (m) => !ranges.some(([a, b]) => m.location.start.line + 1 >= a && m.location.start.line + 1 <= b),
+      );
+      if (outside.length > 0)
+        throw new Error(`${PARTIAL}: ${path} has ${outside.length} recorded mutants outside the lines listed`);
+      const lines = src.split('\n').length;
+      const run = ranges.map(([a, b]) => `${a}–${b}`).join(', ');
+      rows.push(
+        `| ${path} | part run: lines ${run} of ${lines} | ${s.pct.toFixed(1)}% of those lines | ${s.killed} / ${s.valid} | unknown (part run) |`,
+      );
+      continue;
+    }
     const goal = state === 'current' ? (s.pct >= GOAL ? 'met' : 'missed') : 'unknown (code changed)';
     const shown = state === 'current' ? `${s.pct.toFixed(1)}%` : `(${s.pct.toFixed(1)}% of an older version)`;
     rows.push(`| ${path} | ${state} | ${shown} | ${s.killed} / ${s.valid} | ${goal} |`);
   }
   rows.push('');
   rows.push(
-    `${counts.current} of the kernel files' scores are for the code as it is, ${counts.stale} stale (the file changed after its run), ${counts['not run']} not run.`,
+    `${counts.current} of the kernel files' scores are for the code as it is, ${counts.stale} stale (the file changed after its run), ${counts['part run']} run in part, ${counts['not run']} not run.`,
   );
   return rows.join('\n');
 }
