@@ -10,6 +10,8 @@ export default defineConfig({
     // instrumented (globalThis, // @ts-nocheck): they check files, not behaviour
     exclude: ['tests/math/purity.test.ts', 'tests/math/generated.test.ts'],
     environment: 'node',
+    // fast-check stops at the first failing input, without shrinking it.
+    setupFiles: ['tests/stryker-setup.ts'],
     // Instrumented code runs several times slower than plain.
     testTimeout: 120_000,
     hookTimeout: 120_000,
