@@ -153,6 +153,15 @@ describe.each(triangleBatch)('triangle %s %s, every lane', (method, precision) =
     expect(batchTri(r, T, { ...o, tMin: 1 + 2 ** -10 })).toEqual(all(Infinity));
     expect(batchTri(r, T, { ...o, tMin: 0, tMax: 1 - 2 ** -10 })).toEqual(all(Infinity));
   });
+  test('the origin on the triangle, the ray leaving it from either side: t is +0, not −0', () => {
+    // t's numerator is ±0 and the determinant's sign decides the quotient's:
+    // Möller–Trumbore forms −0 for d = (0, 0, 1) (det = −1, e2·q = +0). Every
+    // kernel adds +0 to t before it writes it; t − 0 would leave the −0.
+    for (const dz of [1, -1]) {
+      const t = batchTri([0.25, 0.25, 0, 0, 0, dz], T, { ...o, tMin: 0 });
+      expect(t.map((x) => (Object.is(x, -0) ? '-0' : x))).toEqual(all(0));
+    }
+  });
   test('culling: of the two rays through the same point from either side, exactly one hits', () => {
     const up = [0.25, 0.25, -1, 0, 0, 1];
     expect(batchTri(up, T, o)).toEqual(all(1));
@@ -230,6 +239,14 @@ describe.each(triangleBatch)('triangle %s %s, every lane, every plane', (method,
         );
         expect([tr.hit, tr.t], what).toEqual([true, 1]);
       }
+  });
+  // Off the origin: a = (0, 1, 0), b = (1, 1, 0), c = (1, 3, 0), edges (1, 0, 0)
+  // and (1, 2, 0), n = (0, 0, 2). A `+` for the `−` in b_y − a_y would make the
+  // first edge (1, 2, 0), parallel to the second: a normal of 0, "degenerate".
+  // Met from below (d = (0, 0, 1): watertight's frame is x, y, z unswapped) at
+  // β = 3/8, γ = 1/4, t = 1.
+  test('a triangle off the origin whose edges a wrong b − a would make parallel: a hit at t = 1', () => {
+    expect(batchTri([0.625, 1.5, -1, 0, 0, 1], [0, 1, 0, 1, 1, 0, 1, 3, 0], o)).toEqual(all(1));
   });
 });
 

@@ -3,7 +3,17 @@
 // the default method, and the triangle's geometric normal. Mutation testing
 // of trace.ts found each unchecked (docs/mutation.md).
 import { describe, expect, test } from 'vitest';
-import { createSphereTrace, createTriangleTrace, traceSphere, traceTriangle, vec3 } from '../../src/math';
+import {
+  createSphereTrace,
+  createTriangleTrace,
+  methodsOf,
+  precisionsOf,
+  traceSphere,
+  traceTriangle,
+  vec3,
+  type Precision,
+  type TriangleMethod,
+} from '../../src/math';
 import { DD_RANGE, DEGENERATE, NOT_FINITE, REASONS } from '../../src/math/validate';
 
 const ray = (e: [number, number, number], d: [number, number, number]) => ({
@@ -79,6 +89,17 @@ describe('traceTriangle', () => {
     const T = { a: vec3(0, 0, 0), b: vec3(1, 0, 0), c: vec3(0, 1, 0) };
     const t = traceTriangle(ray([0.25, 0.25, 1], [0, 0, -1]), T);
     expect([t.method, t.t]).toEqual(['watertight', 1]);
+  });
+  // The trace runs the kernel's steps loop (one ray, with steps), not the batch's lanes.
+  const methods = methodsOf('triangle').flatMap((m) =>
+    precisionsOf('triangle', m).map((p): [TriangleMethod, Precision] => [m as TriangleMethod, p]),
+  );
+  test.each(methods)('%s %s: t exactly at tMax is a hit, 2⁻¹⁰ below it a miss', (method, precision) => {
+    // t = 1, exact in float32 and float64.
+    const T = { a: vec3(0, 0, 0), b: vec3(1, 0, 0), c: vec3(0, 1, 0) };
+    const r = ray([0.25, 0.25, 1], [0, 0, -1]);
+    expect(traceTriangle(r, T, { method, precision, tMin: 0, tMax: 1 }).hit).toBe(true);
+    expect(traceTriangle(r, T, { method, precision, tMin: 0, tMax: 1 - 2 ** -10 }).hit).toBe(false);
   });
   test('the normal is (b − a) × (c − a) normalised: (1, 1, 1)/√3 for a = (2, 1, 1), b = (1, 2, 1), c = (1, 1, 2)', () => {
     // e1 = (−1, 1, 0), e2 = (−1, 0, 1): e1 × e2 = (1·1 − 0·0, 0·(−1) − (−1)·1, (−1)·0 − 1·(−1)) = (1, 1, 1).
