@@ -250,6 +250,34 @@ describe.each(triangleBatch)('triangle %s %s, every lane, every plane', (method,
   });
 });
 
+// watertight float32's double fallback (Woop et al.): an edge function that
+// rounds to exactly 0 in float32 is recomputed in double, where its sign is
+// exact. Here U (the edge b–c) rounds to 0 while V and W do not, and its exact
+// sign puts the ray just outside: a miss. Without the fallback, U = 0 reads as
+// on the edge, a hit at t ≈ 2. Found by search (random float32 triangles, rays
+// through points near b–c; V or W = 0 cases are met by the fuzzing already).
+describe('triangle watertight float32, every lane: an edge function that rounds to 0', () => {
+  test('U = 0 in float32, U < 0 in double: a miss in every lane, as the trace', () => {
+    const tri = [
+      -0.814232349395752, -0.5303730964660645, -0.6008349657058716, -0.385475754737854, 0.06890285015106201,
+      -0.43434667587280273, -0.4407057762145996, -0.612363338470459, 0.5187592506408691,
+    ];
+    const ray = [
+      -1.9005426168441772, 0.35270199179649353, 0.3160085082054138, 0.7497048377990723, -0.2384657859802246,
+      -0.24007940292358398,
+    ];
+    const o = { method: 'watertight', precision: 'float32' } as const;
+    expect(batchTri(ray, tri, o)).toEqual(all(Infinity));
+    const p = (i: number) => vec3(tri[i], tri[i + 1], tri[i + 2]);
+    const tr = traceTriangle(
+      { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
+      { a: p(0), b: p(3), c: p(6) },
+      o,
+    );
+    expect(tr.hit).toBe(false);
+  });
+});
+
 // Three vertices with b − a and c − a parallel in float64 arithmetic:
 // (b − a) × (c − a) rounds to exactly 0, so validate.ts calls the triangle
 // degenerate. Yet the determinant (M, e1·(d × e2), U + V + W) rounds to a
