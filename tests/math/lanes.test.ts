@@ -256,7 +256,7 @@ describe.each(triangleBatch)('triangle %s %s, every lane, every plane', (method,
 // sign puts the ray just outside: a miss. Without the fallback, U = 0 reads as
 // on the edge, a hit at t ≈ 2. Found by search (random float32 triangles, rays
 // through points near b–c; V or W = 0 cases are met by the fuzzing already).
-describe('triangle watertight float32, every lane: an edge function that rounds to 0', () => {
+describe('triangle watertight float32, every lane: float32 rounding cases found by search', () => {
   test('U = 0 in float32, U < 0 in double: a miss in every lane, as the trace', () => {
     const tri = [
       -0.814232349395752, -0.5303730964660645, -0.6008349657058716, -0.385475754737854, 0.06890285015106201,
@@ -275,6 +275,30 @@ describe('triangle watertight float32, every lane: an edge function that rounds 
       o,
     );
     expect(tr.hit).toBe(false);
+  });
+  // Vertices on a line, rounded to float32: (b − a) × (c − a) rounds to exactly
+  // 0 in float32 (degenerate, as validate.ts's float32 check says), while the
+  // sheared edge functions come out nonzero and of one sign. Without the
+  // validity test a hit at t ≈ 2 (found by search, the ray aimed at b).
+  test('degenerate in float32 arithmetic, edge functions of one sign: a miss in every lane, as the trace', () => {
+    const tri = [
+      -0.1293659210205078, -0.029590606689453125, 0.4093952178955078, 0.00038412242429330945, -0.3226264417171478,
+      0.7302432060241699, 0.1372736096382141, -0.6317864656448364, 1.068745732307434,
+    ];
+    const ray = [
+      -1.7979214191436768, 0.597608208656311, -0.7180943489074707, 0.8991527557373047, -0.4601173400878906,
+      0.7241687774658203,
+    ];
+    const o = { method: 'watertight', precision: 'float32' } as const;
+    expect(batchTri(ray, tri, o)).toEqual(all(Infinity));
+    const p = (i: number) => vec3(tri[i], tri[i + 1], tri[i + 2]);
+    const tr = traceTriangle(
+      { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
+      { a: p(0), b: p(3), c: p(6) },
+      o,
+    );
+    expect(tr.hit).toBe(false);
+    expect(tr.invalid).toMatch(/^degenerate triangle/);
   });
 });
 
