@@ -81,9 +81,9 @@ function table() {
     counts[state]++;
     const s = score(f.mutants);
     if (state === 'part run') {
-      // Stryker's lines are 0-based.
+      // The report's lines are 1-based, as the ranges are.
       const outside = f.mutants.filter(
-        (m) => !ranges.some(([a, b]) => m.location.start.line + 1 >= a && m.location.start.line + 1 <= b),
+        (m) => !ranges.some(([a, b]) => m.location.start.line >= a && m.location.start.line <= b),
       );
       if (outside.length > 0)
         throw new Error(`${PARTIAL}: ${path} has ${outside.length} recorded mutants outside the lines listed`);
