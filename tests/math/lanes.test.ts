@@ -14,6 +14,7 @@ import {
   intersectTriangles,
   type SphereBatchOptions,
   type TriangleBatchOptions,
+  type TriangleOptions,
   traceTriangle,
   vec3,
 } from '../../src/math';
@@ -257,6 +258,14 @@ describe.each(triangleBatch)('triangle %s %s, every lane, every plane', (method,
 // on the edge, a hit at t ≈ 2. Found by search (random float32 triangles, rays
 // through points near b–c; V or W = 0 cases are met by the fuzzing already).
 describe('triangle watertight float32, every lane: float32 rounding cases found by search', () => {
+  const W32 = { method: 'watertight', precision: 'float32' } as const;
+  /** The trace of one packed ray (ox, oy, oz, dx, dy, dz) and triangle (a, b, c). */
+  const traceTri = (ray: number[], tri: number[], options: TriangleOptions) =>
+    traceTriangle(
+      { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
+      { a: vec3(tri[0], tri[1], tri[2]), b: vec3(tri[3], tri[4], tri[5]), c: vec3(tri[6], tri[7], tri[8]) },
+      options,
+    );
   test('U = 0 in float32, U < 0 in double: a miss in every lane, as the trace', () => {
     const tri = [
       -0.814232349395752, -0.5303730964660645, -0.6008349657058716, -0.385475754737854, 0.06890285015106201,
@@ -266,14 +275,8 @@ describe('triangle watertight float32, every lane: float32 rounding cases found 
       -1.9005426168441772, 0.35270199179649353, 0.3160085082054138, 0.7497048377990723, -0.2384657859802246,
       -0.24007940292358398,
     ];
-    const o = { method: 'watertight', precision: 'float32' } as const;
-    expect(batchTri(ray, tri, o)).toEqual(all(Infinity));
-    const p = (i: number) => vec3(tri[i], tri[i + 1], tri[i + 2]);
-    const tr = traceTriangle(
-      { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
-      { a: p(0), b: p(3), c: p(6) },
-      o,
-    );
+    expect(batchTri(ray, tri, W32)).toEqual(all(Infinity));
+    const tr = traceTri(ray, tri, W32);
     expect(tr.hit).toBe(false);
   });
   // Vertices on a line, rounded to float32: (b − a) × (c − a) rounds to exactly
@@ -289,14 +292,8 @@ describe('triangle watertight float32, every lane: float32 rounding cases found 
       -1.7979214191436768, 0.597608208656311, -0.7180943489074707, 0.8991527557373047, -0.4601173400878906,
       0.7241687774658203,
     ];
-    const o = { method: 'watertight', precision: 'float32' } as const;
-    expect(batchTri(ray, tri, o)).toEqual(all(Infinity));
-    const p = (i: number) => vec3(tri[i], tri[i + 1], tri[i + 2]);
-    const tr = traceTriangle(
-      { origin: vec3(ray[0], ray[1], ray[2]), direction: vec3(ray[3], ray[4], ray[5]) },
-      { a: p(0), b: p(3), c: p(6) },
-      o,
-    );
+    expect(batchTri(ray, tri, W32)).toEqual(all(Infinity));
+    const tr = traceTri(ray, tri, W32);
     expect(tr.hit).toBe(false);
     expect(tr.invalid).toMatch(/^degenerate triangle/);
   });
