@@ -8,18 +8,18 @@
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
-import type { Precision } from '../math';
+import type { Kind, Precision } from '../math';
 import {
+  BENCH_KINDS,
+  benchKind,
   buildEntries,
   kernel,
   label,
   PEERS,
   peerContestant,
+  perKind,
   ROBUST,
-  ROBUST_BASE,
   ROBUST_ULPS,
-  SPHERE_CONTENDERS,
-  TRIANGLE_CONTENDERS,
   type Contender,
   type PeerId,
 } from './entries';
@@ -28,7 +28,6 @@ import { THREE_REVISION } from './peers/threePeer';
 import { markdown, svg } from './report';
 import { makeScene } from './scene';
 
-type Kind = 'sphere' | 'triangle';
 const n = Number(process.env.BENCH_N ?? 65536);
 const rounds = Number(process.env.BENCH_ROUNDS ?? 21);
 
@@ -71,7 +70,7 @@ function inChild(args: string[], cpu: number): Run {
 const pairArg = process.argv.indexOf('--pair');
 const baseArg = process.argv.indexOf('--base');
 if (pairArg >= 0 || baseArg >= 0) {
-  const kind = process.argv[Math.max(pairArg, baseArg) + 1] as Kind;
+  const { kind, robust } = benchKind(process.argv[Math.max(pairArg, baseArg) + 1]);
   const [method, precision] = process.argv.slice(pairArg + 2);
   const peerArg = process.argv.indexOf('--peer');
   const peer = (peerArg >= 0 ? process.argv[peerArg + 1] : 'P1') as PeerId;
@@ -88,7 +87,7 @@ if (pairArg >= 0 || baseArg >= 0) {
           rounds,
         )
       : timePairs(
-          kernel(kind, ROBUST_BASE[kind], scene, out),
+          kernel(kind, robust!.base, scene, out),
           [kernel(kind, { ...ROBUST, maxUlps }, scene, out)],
           n,
           rounds,
@@ -102,18 +101,16 @@ if (pairArg >= 0 || baseArg >= 0) {
 // alike; on each CPU the run with the median ratio is kept (perCpu).
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
 const pairs: { kind: Kind; m: Contender; peer: PeerId }[] = [];
-for (const [kind, ms] of [
-  ['sphere', SPHERE_CONTENDERS],
-  ['triangle', TRIANGLE_CONTENDERS],
-] as const)
-  for (const m of ms) for (const peer of PEERS) pairs.push({ kind, m, peer });
+for (const { kind, contenders } of BENCH_KINDS)
+  for (const m of contenders) for (const peer of PEERS) pairs.push({ kind, m, peer });
 const runs = pairs.map(() => [] as Run[]);
 const ulpsArgs = (m?: number) => (m === undefined ? [] : ['--ulps', String(m)]);
-// robust at each point of its knob against its base, keyed by maxUlps.
-const baseRuns = {
-  sphere: ROBUST_ULPS.map(() => [] as Run[]),
-  triangle: ROBUST_ULPS.map(() => [] as Run[]),
-};
+// robust at each point of its knob against its base, per kind that has one, keyed by maxUlps.
+const ROBUST_KINDS = BENCH_KINDS.filter((b) => b.robust);
+const baseRuns = Object.fromEntries(ROBUST_KINDS.map((b) => [b.kind, ROBUST_ULPS.map(() => [] as Run[])])) as Record<
+  Kind,
+  Run[][]
+>;
 for (let r = 0; r < REPEATS; r++)
   for (const cpu of CPUS) {
     pairs.forEach((p, i) =>
@@ -121,7 +118,7 @@ for (let r = 0; r < REPEATS; r++)
         inChild(['--pair', p.kind, p.m.method, p.m.precision, '--peer', p.peer, ...ulpsArgs(p.m.maxUlps)], cpu),
       ),
     );
-    for (const kind of ['sphere', 'triangle'] as const)
+    for (const { kind } of ROBUST_KINDS)
       ROBUST_ULPS.forEach((u, k) => baseRuns[kind][k].push(inChild(['--base', kind, ...ulpsArgs(u)], cpu)));
   }
 const medianRun = (ts: Run[]) => [...ts].sort((a, b) => a.ratio - b.ratio)[ts.length >> 1];
@@ -140,8 +137,8 @@ const baseOn = (ts: Run[]) => perCpu(ts, (t) => 1 / t.peerMTestsPerS);
 /** robust against its base, keyed by maxUlps, on the CPU where the base ran fastest (`end` 0) or slowest (−1). */
 const vsBaseOn = (k: Kind, end: 0 | -1) =>
   Object.fromEntries(ROBUST_ULPS.map((u, i) => [u, baseOn(baseRuns[k][i]).at(end)!.ratio]));
-const robustVsBase = { sphere: vsBaseOn('sphere', 0), triangle: vsBaseOn('triangle', 0) };
-const robustVsBaseSlow = { sphere: vsBaseOn('sphere', -1), triangle: vsBaseOn('triangle', -1) };
+const robustVsBase = Object.fromEntries(ROBUST_KINDS.map((b) => [b.kind, vsBaseOn(b.kind, 0)]));
+const robustVsBaseSlow = Object.fromEntries(ROBUST_KINDS.map((b) => [b.kind, vsBaseOn(b.kind, -1)]));
 const vsBase = (k: Kind) =>
   ROBUST_ULPS.map(
     (u) =>
@@ -150,8 +147,7 @@ const vsBase = (k: Kind) =>
 
 // Errors on the hard cases.
 const entries = buildEntries(
-  { P1: times('sphere', SPHERE_CONTENDERS, 'P1'), P2: times('sphere', SPHERE_CONTENDERS, 'P2') },
-  { P1: times('triangle', TRIANGLE_CONTENDERS, 'P1'), P2: times('triangle', TRIANGLE_CONTENDERS, 'P2') },
+  perKind(({ kind, contenders }) => ({ P1: times(kind, contenders, 'P1'), P2: times(kind, contenders, 'P2') })),
   400,
 );
 
@@ -162,10 +158,7 @@ function speedTable(): string {
     `| kernel | M tests/s (pair with P1) | × P1 | × P2 |${two ? ' × P2, slowest CPU |' : ''}`,
     `|---|---:|---:|---:|${two ? '---:|' : ''}`,
   ];
-  for (const [kind, ms] of [
-    ['sphere', SPHERE_CONTENDERS],
-    ['triangle', TRIANGLE_CONTENDERS],
-  ] as const) {
+  for (const { kind, contenders: ms } of BENCH_KINDS) {
     const p1 = median(ms.map((m) => timing(kind, m, 'P1').peerMTestsPerS));
     const p2 = median(ms.map((m) => timing(kind, m, 'P2').peerMTestsPerS));
     rows.push(`| ${kind}: three.js P1 | ${p1.toFixed(1)} | 1.00 | ${(p1 / p2).toFixed(2)} |${two ? ' |' : ''}`);
@@ -192,7 +185,7 @@ const header = [
   `Peers: P1 is three.js's Ray over three.js objects made once per test (a Ray and a Sphere or three Vector3s each); P2 is three.js used well, one Ray, Sphere and three Vector3s reused and filled from the packed arrays per test. Both give three.js's verdicts.`,
   `Errors on the hard-case families (400 cases each, src/bench/hardcases.ts) against exact. node ${process.version}, ${cpu} (${cpus().length} cores), three.js r${THREE_REVISION}.`,
   `three.js's Ray assumes a unit direction and has no tMin: its errors on "scaled-d" and "surface-spawn" are that semantics.`,
-  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}), at maxUlps 1, 4, 16, 64: sphere robust/stable ${vsBase('sphere')}; triangle robust/watertight ${vsBase('triangle')} (targets: sphere ≥ 0.6 at 64 and ≥ 0.4 at 4, triangle ≥ 0.75 at 64 and ≥ 0.6 at 4).`,
+  `robust's throughput against the method it refines, timed as an interleaved pair (fresh processes, ${ofRuns}), at maxUlps ${ROBUST_ULPS.join(', ')}: ${ROBUST_KINDS.map(({ kind, robust }) => `${kind} robust/${robust!.base.method} ${vsBase(kind)}`).join('; ')} (targets: ${ROBUST_KINDS.map(({ kind, robust }) => `${kind} ${robust!.targets}`).join(', ')}).`,
   '',
   '### Speed against both peers',
   '',

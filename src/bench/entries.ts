@@ -6,6 +6,7 @@ import {
   batchCombinations,
   intersectSpheres,
   intersectTriangles,
+  type Kind,
   type Precision,
   type SphereBatchOptions,
   type TriangleBatchOptions,
@@ -19,7 +20,7 @@ import {
   peerTriangles,
   peerTriangleTs,
 } from './peers/threePeer';
-import { compare, measure, sphereFamilies, triangleFamilies } from './hardcases';
+import { compare, measure, sphereFamilies, triangleFamilies, type Family } from './hardcases';
 import { median, type Contestant, type PairTiming } from './harness';
 import type { BenchScene } from './scene';
 import type { Entry } from './summary';
@@ -30,22 +31,67 @@ export type Contender = { method: string; precision: Precision; maxUlps?: number
 /** robust's error knob, drawn as one curve: t certified within 1, 4, 16 and 64 ulps. */
 export const ROBUST_ULPS = [1, 4, 16, 64];
 
-/**
- * Every sphere method × precision with a batch kernel (the registry's), float64
- * first, robust at each point of its error knob.
- */
+/** Every method × precision with a batch kernel (the registry's), float64 first, robust at each point of its error knob. */
 const withKnob = (cs: Contender[]): Contender[] =>
   cs.flatMap((c) => (c.method === 'robust' ? ROBUST_ULPS.map((maxUlps) => ({ ...c, maxUlps })) : [c]));
 export const SPHERE_CONTENDERS: Contender[] = withKnob(batchCombinations('sphere'));
-
-/** Every triangle method × precision with a batch kernel, float64 first, robust at 1, 4, 16, 64 ulps. */
 export const TRIANGLE_CONTENDERS: Contender[] = withKnob(batchCombinations('triangle'));
+
+/**
+ * The primitives the bench times, in report order, and what it needs of each:
+ * the one per-primitive table of the bench, which cli.ts, worker.ts and
+ * report.ts iterate (a new primitive is a row here, its scene, peer and
+ * families, not a branch in each of them).
+ */
+export interface BenchKind {
+  kind: Kind;
+  /** The report's heading and the figure's column title. */
+  title: string;
+  contenders: Contender[];
+  /** The hard-case families (and the ordinary scene) with `cases` each. */
+  families: (cases: number) => Family[];
+  /** Each family case measures the β, γ error too. */
+  bary: boolean;
+  /** robust and the method it refines, timed as a pair (the speed issue's ratio), with the targets the report states. */
+  robust?: { base: Contender; targets: string };
+}
+
+export const BENCH_KINDS: readonly BenchKind[] = [
+  {
+    kind: 'sphere',
+    title: 'Spheres',
+    contenders: SPHERE_CONTENDERS,
+    families: (cases) => sphereFamilies(cases),
+    bary: false,
+    robust: { base: { method: 'stable', precision: 'float64' }, targets: '≥ 0.6 at 64 and ≥ 0.4 at 4' },
+  },
+  {
+    kind: 'triangle',
+    title: 'Triangles',
+    contenders: TRIANGLE_CONTENDERS,
+    families: (cases) => triangleFamilies(cases),
+    bary: true,
+    robust: { base: { method: 'watertight', precision: 'float64' }, targets: '≥ 0.75 at 64 and ≥ 0.6 at 4' },
+  },
+];
+
+/** One value per kind the bench times. */
+export const perKind = <T>(f: (b: BenchKind) => T): Record<Kind, T> =>
+  Object.fromEntries(BENCH_KINDS.map((b) => [b.kind, f(b)])) as Record<Kind, T>;
+
+/** The row of a kind the bench times (a RangeError for any other). */
+export function benchKind(kind: string): BenchKind {
+  const k = BENCH_KINDS.find((b) => b.kind === kind);
+  if (!k)
+    throw new RangeError(`no bench for kind ${JSON.stringify(kind)}: ${BENCH_KINDS.map((b) => b.kind).join(', ')}`);
+  return k;
+}
 
 export const label = (m: Contender) =>
   m.maxUlps === undefined ? `${m.method} ${m.precision}` : `${m.method} ${m.precision} ≤${m.maxUlps} ulps`;
 
 /** One batch kernel over the ordinary scene, as a contestant for the harness (out receives the t's). */
-export function kernel(kind: 'sphere' | 'triangle', m: Contender, scene: BenchScene, out: Float64Array): Contestant {
+export function kernel(kind: Kind, m: Contender, scene: BenchScene, out: Float64Array): Contestant {
   return kind === 'sphere'
     ? { name: label(m), run: () => intersectSpheres(scene.sphereRays, scene.spheres, out, m as SphereBatchOptions) }
     : {
@@ -54,11 +100,6 @@ export function kernel(kind: 'sphere' | 'triangle', m: Contender, scene: BenchSc
       };
 }
 
-/** robust and the method it refines, whose throughput the precision issue's target is a fraction of. */
-export const ROBUST_BASE = {
-  sphere: { method: 'stable', precision: 'float64' },
-  triangle: { method: 'watertight', precision: 'float64' },
-} as const satisfies Record<string, Contender>;
 export const ROBUST: Contender = { method: 'robust', precision: 'float64' };
 
 /** The peers: P1, three.js objects per test (as a scene graph holds them); P2, one reused Ray filled from the arrays. */
@@ -70,7 +111,7 @@ export const PEER_NAMES: Record<PeerId, string> = {
 };
 
 /** A peer over the ordinary scene, as a contestant for the harness (P1 builds its objects here, once). */
-export function peerContestant(peer: PeerId, kind: 'sphere' | 'triangle', scene: BenchScene): Contestant {
+export function peerContestant(peer: PeerId, kind: Kind, scene: BenchScene): Contestant {
   const name = PEER_NAMES[peer];
   const { n } = scene;
   if (peer === 'P2')
@@ -89,16 +130,16 @@ export function peerContestant(peer: PeerId, kind: 'sphere' | 'triangle', scene:
 export type PeerTimings = Record<PeerId, PairTiming[]>;
 
 /**
- * Report entries: the two peers first (ratio: against P1, as the kernels'),
- * then each contender (its ratio against P1; the CLI lists P2's beside).
+ * Report entries, per kind in BENCH_KINDS's order: the two peers first
+ * (ratio: against P1, as the kernels'), then each contender (its ratio
+ * against P1; the CLI lists P2's beside). `times[kind]`: one timing per
+ * contender, in contender order.
  */
-export function buildEntries(sphereTimes: PeerTimings, triangleTimes: PeerTimings, cases: number): Entry[] {
+export function buildEntries(times: Readonly<Record<Kind, PeerTimings>>, cases: number): Entry[] {
   const entries: Entry[] = [];
-  const groups = [
-    { kind: 'sphere', times: sphereTimes, ms: SPHERE_CONTENDERS, fams: sphereFamilies(cases) },
-    { kind: 'triangle', times: triangleTimes, ms: TRIANGLE_CONTENDERS, fams: triangleFamilies(cases) },
-  ] as const;
-  for (const { kind, times, ms, fams } of groups) {
+  for (const { kind, contenders, families: familiesOf } of BENCH_KINDS) {
+    const fams = familiesOf(cases);
+    const { P1, P2 } = times[kind];
     // three.js's verdicts are the same for both peers: one set of error figures.
     const families = fams.map((f) => {
       const ts = new Float64Array(f.exact.length);
@@ -106,16 +147,16 @@ export function buildEntries(sphereTimes: PeerTimings, triangleTimes: PeerTiming
       else peerTriangleTs(f.rays, f.triangles, ts);
       return compare(f, ts, 'three.js', 'float64');
     });
-    const p1 = median(times.P1.map((t) => t.peerMTestsPerS)),
-      p2 = median(times.P2.map((t) => t.peerMTestsPerS));
+    const p1 = median(P1.map((t) => t.peerMTestsPerS)),
+      p2 = median(P2.map((t) => t.peerMTestsPerS));
     entries.push({ name: PEER_NAMES.P1, kind, mTestsPerS: p1, ratio: 1, families });
     entries.push({ name: PEER_NAMES.P2, kind, mTestsPerS: p2, ratio: p2 / p1, families });
-    ms.forEach((m, k) =>
+    contenders.forEach((m, k) =>
       entries.push({
         name: label(m),
         kind,
-        mTestsPerS: times.P1[k].mTestsPerS,
-        ratio: times.P1[k].ratio,
+        mTestsPerS: P1[k].mTestsPerS,
+        ratio: P1[k].ratio,
         families: fams.map((f) => measure(f, m.method, m.precision, m.maxUlps)),
       }),
     );

@@ -4,17 +4,17 @@
 // the scatter (SVG, log axes, Pareto front marked). Pure: no DOM, no node.
 
 import { basisOf, boundOf, INF } from '../math/bounds';
+import { BENCH_KINDS } from './entries';
 import { errorRate, figure as fmt, ORDINARY, type Entry } from './summary';
 
 export function markdown(entries: Entry[], header: string): string {
   const lines = [header, ''];
-  for (const kind of ['sphere', 'triangle'] as const) {
+  for (const { kind, title, bary: tri } of BENCH_KINDS) {
     const es = entries.filter((e) => e.kind === kind);
     if (!es.length) continue;
     const fams = es[0].families.map((f) => f.family);
-    lines.push(`### ${kind === 'sphere' ? 'Spheres' : 'Triangles'}`, '');
-    // Triangles add the largest β/γ error (units of u) to each family's cell.
-    const tri = kind === 'triangle';
+    lines.push(`### ${title}`, '');
+    // A kind with barycentrics (triangles) adds the largest β/γ error (units of u) to each family's cell.
     lines.push(
       `| method | M tests/s | × three.js | wrong verdicts (hard cases) | ${fams.map((f) => `${f}: wrong / t ulps median, p99, max${tri ? ' / β,γ max (u)' : ''}`).join(' | ')} |`,
       `|---|---:|---:|---:|${fams.map(() => '---:').join('|')}|`,
@@ -56,8 +56,7 @@ export function boundsTable(entries: Entry[]): string[] {
       'Wrong verdicts and cracks are counts (stated 0 or ∞, not bounded); t in ulps of the precision; β, γ in units of its u (2⁻⁵³ or 2⁻²⁴).',
     '',
   ];
-  for (const kind of ['sphere', 'triangle'] as const) {
-    const tri = kind === 'triangle';
+  for (const { kind, title, bary: tri } of BENCH_KINDS) {
     const rows: string[] = [];
     for (const e of entries.filter((x) => x.kind === kind))
       for (const f of e.families) {
@@ -77,7 +76,7 @@ export function boundsTable(entries: Entry[]): string[] {
       }
     if (!rows.length) continue;
     lines.push(
-      `#### ${tri ? 'Triangles' : 'Spheres'}`,
+      `#### ${title}`,
       '',
       `| family | method | basis | wrong verdicts | t ulps max |${tri ? ' β,γ max (u) | cracks |' : ''}`,
       `|---|---|---|---:|---:|${tri ? '---:|---:|' : ''}`,
@@ -171,7 +170,8 @@ export function svg(entries: Entry[], title: string): string {
     rowGap = 70,
     top = 44;
   const H = top + ROWS.length * rowH + (ROWS.length - 1) * rowGap + 64;
-  const pw = (W - 2 * pad - gap) / 2,
+  const cols = BENCH_KINDS.length;
+  const pw = (W - 2 * pad - (cols - 1) * gap) / cols,
     ph = rowH - 40;
   const out: string[] = [
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" font-family="system-ui, sans-serif" font-size="12">`,
@@ -179,7 +179,7 @@ export function svg(entries: Entry[], title: string): string {
     `<text x="${W / 2}" y="22" text-anchor="middle" font-size="15" font-weight="600">${esc(title)}</text>`,
   ];
   ROWS.forEach((row, ri) => {
-    (['sphere', 'triangle'] as const).forEach((kind, k) => {
+    BENCH_KINDS.forEach(({ kind, title }, k) => {
       const es = entries.filter((e) => e.kind === kind);
       if (!es.length) return;
       const x0 = pad + k * (pw + gap),
@@ -193,9 +193,7 @@ export function svg(entries: Entry[], title: string): string {
       const Y = (r: number) =>
         y0 + ph - ((Math.log10(Math.min(Math.max(r, row.floor), row.top)) - lf) / (lt - lf)) * ph;
       out.push(`<rect x="${x0}" y="${y0}" width="${pw}" height="${ph}" fill="none" stroke="#999"/>`);
-      out.push(
-        `<text x="${x0 + pw / 2}" y="${y0 - 8}" text-anchor="middle" font-weight="600">${kind === 'sphere' ? 'Spheres' : 'Triangles'}</text>`,
-      );
+      out.push(`<text x="${x0 + pw / 2}" y="${y0 - 8}" text-anchor="middle" font-weight="600">${title}</text>`);
       out.push(`<text x="${x0 + pw / 2}" y="${y0 + ph + 34}" text-anchor="middle">M tests/s (log)</text>`);
       out.push(
         `<text x="${x0 - 50}" y="${y0 + ph / 2}" text-anchor="middle" transform="rotate(-90 ${x0 - 50} ${y0 + ph / 2})">${esc(row.title)}</text>`,

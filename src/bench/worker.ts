@@ -4,17 +4,16 @@
 // in; { type: 'progress', done, total, label } and { type: 'done', entries,
 // svg, header } out; and { type: 'cracks', options } in, { type: 'cracks',
 // image } out (the page's crack view, src/bench/cracks.ts).
-import { DEFAULT_MAX_ULPS } from '../math';
+import { DEFAULT_MAX_ULPS, type Kind } from '../math';
 import { castCracks, type CrackOptions } from './cracks';
 import {
+  BENCH_KINDS,
   buildEntries,
   kernel,
   PEERS,
   peerContestant,
   ROBUST,
-  ROBUST_BASE,
-  SPHERE_CONTENDERS,
-  TRIANGLE_CONTENDERS,
+  type Contender,
   type PeerTimings,
 } from './entries';
 import { timePairs } from './harness';
@@ -24,14 +23,15 @@ import { makeScene } from './scene';
 const post = (m: unknown) => (self as unknown as { postMessage(m: unknown): void }).postMessage(m);
 
 function run(n: number, rounds: number, cases: number): void {
-  const total = 6;
+  const robustKinds = BENCH_KINDS.filter((b) => b.robust);
+  const total = BENCH_KINDS.length + (robustKinds.length ? 1 : 0) + 3;
   let done = 0;
   const step = (l: string) => post({ type: 'progress', done: done++, total, label: l });
   step('making the ordinary scene');
   const scene = makeScene(n);
   const out = new Float64Array(n);
   /** Each kernel in a pair with each peer, interleaved. */
-  const timed = (kind: 'sphere' | 'triangle', ms: typeof SPHERE_CONTENDERS): PeerTimings => {
+  const timed = (kind: Kind, ms: Contender[]): PeerTimings => {
     const [P1, P2] = PEERS.map((peer) =>
       timePairs(
         peerContestant(peer, kind, scene),
@@ -43,18 +43,24 @@ function run(n: number, rounds: number, cases: number): void {
     );
     return { P1, P2 };
   };
-  step('timing the sphere kernels against both three.js peers');
-  const st = timed('sphere', SPHERE_CONTENDERS);
-  step('timing the triangle kernels against both three.js peers');
-  const tt = timed('triangle', TRIANGLE_CONTENDERS);
-  step('robust against stable and watertight');
-  const [rs, rt] = (['sphere', 'triangle'] as const).map(
-    (k) => timePairs(kernel(k, ROBUST_BASE[k], scene, out), [kernel(k, ROBUST, scene, out)], n, rounds, 5)[0],
+  const times = {} as Record<Kind, PeerTimings>;
+  for (const { kind, contenders } of BENCH_KINDS) {
+    step(`timing the ${kind} kernels against both three.js peers`);
+    times[kind] = timed(kind, contenders);
+  }
+  const bases = robustKinds.map(({ robust }) => robust!.base.method);
+  if (robustKinds.length) step(`robust against ${bases.join(' and ')}`);
+  const vsBase = robustKinds.map(
+    ({ kind, robust }) =>
+      timePairs(kernel(kind, robust!.base, scene, out), [kernel(kind, ROBUST, scene, out)], n, rounds, 5)[0],
   );
   step('the hard cases against exact');
-  const entries = buildEntries(st, tt, cases);
+  const entries = buildEntries(times, cases);
   step('drawing');
-  const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family. robust (t certified within ${DEFAULT_MAX_ULPS} ulps) runs at ${rs.ratio.toFixed(2)}× stable’s throughput and ${rt.ratio.toFixed(2)}× watertight’s.`;
+  const knob = vsBase.length
+    ? ` robust (t certified within ${DEFAULT_MAX_ULPS} ulps) runs at ${vsBase.map((t, k) => `${t.ratio.toFixed(2)}× ${bases[k]}’s${k ? '' : ' throughput'}`).join(' and ')}.`
+    : '';
+  const header = `${n} ray–primitive pairs, ${rounds} interleaved rounds, in this browser; hard cases: ${cases} per family.${knob}`;
   post({ type: 'done', entries, svg: svg(entries, 'speed against wrong verdicts, measured in this browser'), header });
 }
 
