@@ -344,13 +344,13 @@ describe("tier 2b's bound, restated", () => {
       ((A * (1 + gamma(3)) * X * X + errP + Math.abs(delta) * errDP) * ainv + gamma(2) * Math.abs(delta)) * up +
       Math.abs(tErr) * (1 + gamma(1)) +
       under;
-    return [t, E, P, errP, dP, errDP];
+    return [t + 0, E, P, errP, dP, errDP];
   }
-  /** tier 2b's six numbers as restated against the kernel's, each within 1e-12 (relative). */
+  /** tier 2b's six numbers as restated against the kernel's, bit for bit (the restatement sums in the kernel's order). */
   const same = (got: Float64Array, want: number[], msg: string) => {
     for (let k = 0; k < 6; k++)
       if (want[k] !== want[k]) expect(got[k], `${msg} [${k}]`).toBeNaN();
-      else expect(Math.abs(got[k] - want[k]), `${msg} [${k}]`).toBeLessThanOrEqual(1e-12 * Math.abs(want[k]));
+      else expect(got[k], `${msg} [${k}]`).toBe(want[k]);
   };
   test.each([
     ['c = 0', [0, 0, 0]],
@@ -373,16 +373,16 @@ describe("tier 2b's bound, restated", () => {
         continue;
       }
       expect(out[0], `ray ${k}`).toBe(t);
-      expect(Math.abs(out[1] - E), `ray ${k}`).toBeLessThanOrEqual(1e-12 * E);
+      expect(out[1], `ray ${k}`).toBe(E);
       // E is half an ulp of t and a hair: maxUlps 1 certifies it
       expect(E).toBeLessThan(u * Math.abs(t) * 1.01);
       // Any start is valid (E bounds the step from it); from a poor one (q off by 2⁻³ to 2⁻²⁰),
       // Newton's remainder A·X²/|P′| is what E is made of beside the roundings.
-      for (const rel of [2 ** -3, -(2 ** -3), 2 ** -20]) {
+      for (const rel of [2 ** -3, -(2 ** -3), 2 ** -20, 3, -0.75]) {
         sphereNearRoot(rays, i, sp, 0, side, q * (1 + rel), out);
         const [t2, E2] = E2b(rays, i, sp, side, q * (1 + rel));
         expect(out[0], `ray ${k}`).toBe(t2);
-        expect(Math.abs(out[1] - E2), `ray ${k} start ${rel}`).toBeLessThanOrEqual(1e-12 * E2);
+        expect(out[1], `ray ${k} start ${rel}`).toBe(E2);
         if (t2 === t2) expect(sphereRootWithin(rays, i, sp, 0, side, t2, E2), `ray ${k} start ${rel}`).toBe(true);
       }
       tested++;
@@ -416,5 +416,64 @@ describe("tier 2b's bound, restated", () => {
     }
     expect(tested).toBeGreaterThan(500);
     expect(bounded).toBeGreaterThan(tested / 2);
+  });
+  test.each([
+    ['leaving', [1, 1, 1]],
+    ['going in', [-1, -1, 0.5]],
+  ] as const)(
+    'an origin exactly on the surface (C = 0, f exact), %s: every error term 0 but the underflow slack, as stated',
+    (_, d) => {
+      // R = 5 about c = (1, 2, 3), e = c + (3, 4, 0), as above: t₀ = 0, P̂ = 0, and the bounds are
+      // made of the underflow slack 512·2⁻¹⁰⁷⁴ alone (eC, eh and each bound's own)
+      const rays = new Float64Array([4, 6, 3, ...d]),
+        sp = new Float64Array([1, 2, 3, 5]);
+      const h = d[0] * 3 + d[1] * 4;
+      const side = h >= 0 ? 1 : -1;
+      const out = new Float64Array(6);
+      sphereNearRoot(rays, 0, sp, 0, side, -2 * h, out);
+      const want = E2b(rays, 0, sp, side, -2 * h);
+      same(out, want, 'C = 0');
+      expect([out[0], out[2]]).toEqual([0, 0]);
+      // errP = (eC)·(1 + γ(17)) + slack = 2·slack (the product rounds to eC among the subnormals)
+      expect(out[3]).toBe(2 * under);
+    },
+  );
+  test('t₀ = Ĉ/q at 10¹⁰⁰ or beyond: not tame, nothing formed (all six NaN); just below, P̂ is formed', () => {
+    // the unit sphere, e = (−2, 0, 0), d = (1, 0, 0): C = 3 exactly
+    const rays = new Float64Array([-2, 0, 0, 1, 0, 0]),
+      sp = new Float64Array([0, 0, 0, 1]);
+    const out = new Float64Array(6);
+    let q = 3 / 1e100;
+    while (3 / q < 1e100) q = q * (1 - u);
+    while (3 / q > 1e100) q = q * (1 + u);
+    // (a q whose start is 10¹⁰⁰ exactly, when one exists; else the nearest above)
+    for (const qq of [q, q / 2, -q]) {
+      sphereNearRoot(rays, 0, sp, 0, -1, qq, out);
+      for (let k = 0; k < 6; k++) expect(out[k], `q ${qq} [${k}]`).toBeNaN();
+    }
+    sphereNearRoot(rays, 0, sp, 0, -1, q * 1.001, out);
+    expect(out[2]).toBe(E2b(rays, 0, sp, -1, q * 1.001)[2]);
+    expect(Number.isFinite(out[2])).toBe(true);
+  });
+  test("the eye's raw shadow rays, c a hair off the origin (f = e − c's rounding error fl with some 30 bits, so fh·fl's TwoProduct has every partial product): as stated", () => {
+    const { rays, sp, n } = rawShadowRays([1e-9 / 3, -1e-9 / 7, 2e-9 / 9]);
+    const out = new Float64Array(6);
+    let tested = 0,
+      wide = 0;
+    for (let k = 0; k < n; k += 5) {
+      const i = 6 * k;
+      const f = [rays[i] - sp[0], rays[i + 1] - sp[1], rays[i + 2] - sp[2]];
+      // fl's low half (Veltkamp, 26 bits) is nonzero: the cross product fh·fl_lo is in play
+      const fl = rays[i] - f[0] - sp[0];
+      const z = (2 ** 27 + 1) * fl;
+      if (fl - (z - (z - fl)) !== 0) wide++;
+      const h = f[0] * rays[i + 3] + f[1] * rays[i + 4] + f[2] * rays[i + 5];
+      const side = h >= 0 ? 1 : -1;
+      sphereNearRoot(rays, i, sp, 0, side, -2 * h, out);
+      same(out, E2b(rays, i, sp, side, -2 * h), `ray ${k}`);
+      tested++;
+    }
+    expect(tested).toBeGreaterThan(100);
+    expect(wide).toBeGreaterThan(tested / 4);
   });
 });
