@@ -954,7 +954,12 @@ function sphereOne(rays: Float64Array, spheres: Float64Array, out: Float64Array,
         let e = agLo > 0 ? residualBound(start, side, fx, fy, fz, dx, dy, dz, A, rr, agLo, epsS, epsM) : 0 / 0;
         // Tier 2 only when tier 1's bound decides nothing.
         if (!(e <= accept * (Math.abs(a) - e) || a + e < tMin || a - e > tMax)) {
-          prepRefine(A, sq, el, r, l);
+          // Tier 2's bracket on the gap from the tighter ε_l: the cheap F = (ff + 1)/2 is
+          // far above |f| off the unit scale (at |f| = 10⁶ it is 5·10¹¹), and a bracket
+          // made from it is too wide to certify t there (measured: on the benchmark's
+          // scene scaled by 10⁶, exact decided two thirds of the hits, robust ran at 0.04×
+          // stable's throughput). Both forms bound |l̂ − |l||; tier 2 takes the smaller.
+          prepRefine(A, sq, Math.min(el, PERP_F_ROOT * Math.sqrt(ff) + PERP_L * l), r, l);
           RIN[0] = start;
           RIN[1] = side;
           refine(rays, i, spheres, j);

@@ -4,8 +4,9 @@
 // robust.ts's comments, term by term (summed in the kernel's order), from
 // tier 1's start and tier 2's bracket on the gap (prepRefine), also restated:
 // every hit the trace says tier 2 decided has exactly that t and tBound, on
-// the benchmark's scene and on it scaled by 10³ and 10⁹ (where P̂′ is far
-// from 1), and the root lies within E (decided in BigInt). And the acceptance
+// the benchmark's scene and on it scaled by 10³, 10⁶, 10⁹ and 10⁻⁹ (where
+// P̂′ is far from 1, and tier 2 decides as many hits as unscaled), and the
+// root lies within E (decided in BigInt). And the acceptance
 // factor, m·u·(1 − γ(3)).
 import { describe, expect, test } from 'vitest';
 import { makeScene } from '../../src/bench/scene';
@@ -153,10 +154,12 @@ function tier1(x: Float64Array, i: number, p: Float64Array) {
   const sq = Math.sqrt(discQ);
   const q = h >= 0 ? -(h + sq) : sq - h;
   const C = ff - rr;
-  // g = 2·sq/A within a factor 1 ± (ε_l/(R − l̂))(1 + γ(2)), and γ(10) for its own roundings
+  // g = 2·sq/A within a factor 1 ± (ε_l/(R − l̂))(1 + γ(2)), and γ(10) for its own roundings,
+  // with the smaller of the two ε_l (the cheap one is far above |f| off the unit scale)
   const invA = 1 / A;
   const g = 2 * sq * invA;
-  const rel = (el / (r - l)) * (1 + gamma(2));
+  const elT = Math.min(el, gamma(12) * (1 + gamma(3)) * Math.sqrt(ff) + gamma(4) * l);
+  const rel = (elT / (r - l)) * (1 + gamma(2));
   const gLo = g * (1 - rel) * (1 - gamma(10)),
     gHi = g * (1 + rel) * (1 + gamma(10));
   /** The start on side σ: the smaller root (σ = −1) or the larger, stable's. */
@@ -179,10 +182,11 @@ describe("tier 2's bound, restated", () => {
   test.each([
     ['as it is', 1, 400],
     ['scaled by 10³', 1e3, 400],
-    // At 10⁹ tier 2 decides only some 20 of the 800 hits: tier 1's cheap ε_l (F = (|f|² + 1)/2 ≥ |f|)
-    // is far above |f| there, and tier 2's bracket on the gap, made from it, is too wide; exact
-    // decides the rest (docs/mutation.md, robust.ts). Those 20 have P̂′ ≈ 2·10⁹.
-    ['scaled by 10⁹', 1e9, 10],
+    // (P̂′ ≈ 2·10⁹; before tier 2 took the tighter ε_l, it decided only some 20 of the 800 hits
+    // here and 5 at 10⁶, exact the rest)
+    ['scaled by 10⁶', 1e6, 400],
+    ['scaled by 10⁹', 1e9, 400],
+    ['scaled by 10⁻⁹', 1e-9, 400],
   ] as const)(
     "the benchmark's scene %s: every hit the trace says tier 2 decided (maxUlps 1) has the tier's t and E, and the root within E",
     (_, scale, atLeast) => {
