@@ -31,11 +31,11 @@ export type Contender = { method: string; precision: Precision; maxUlps?: number
 /** robust's error knob, drawn as one curve: t certified within 1, 4, 16 and 64 ulps. */
 export const ROBUST_ULPS = [1, 4, 16, 64];
 
-/** Every method × precision with a batch kernel (the registry's), float64 first, robust at each point of its error knob. */
-const withKnob = (cs: Contender[]): Contender[] =>
-  cs.flatMap((c) => (c.method === 'robust' ? ROBUST_ULPS.map((maxUlps) => ({ ...c, maxUlps })) : [c]));
-export const SPHERE_CONTENDERS: Contender[] = withKnob(batchCombinations('sphere'));
-export const TRIANGLE_CONTENDERS: Contender[] = withKnob(batchCombinations('triangle'));
+/** Every method × precision of a kind with a batch kernel (the registry's), float64 first, robust at each point of its error knob. */
+const contendersOf = (kind: Kind): Contender[] =>
+  batchCombinations(kind).flatMap((c) =>
+    c.method === 'robust' ? ROBUST_ULPS.map((maxUlps) => ({ ...c, maxUlps })) : [c],
+  );
 
 /**
  * The primitives the bench times, in report order, and what it needs of each:
@@ -60,7 +60,7 @@ export const BENCH_KINDS: readonly BenchKind[] = [
   {
     kind: 'sphere',
     title: 'Spheres',
-    contenders: SPHERE_CONTENDERS,
+    contenders: contendersOf('sphere'),
     families: (cases) => sphereFamilies(cases),
     bary: false,
     robust: { base: { method: 'stable', precision: 'float64' }, targets: '≥ 0.6 at 64 and ≥ 0.4 at 4' },
@@ -68,7 +68,7 @@ export const BENCH_KINDS: readonly BenchKind[] = [
   {
     kind: 'triangle',
     title: 'Triangles',
-    contenders: TRIANGLE_CONTENDERS,
+    contenders: contendersOf('triangle'),
     families: (cases) => triangleFamilies(cases),
     bary: true,
     robust: { base: { method: 'watertight', precision: 'float64' }, targets: '≥ 0.75 at 64 and ≥ 0.6 at 4' },
