@@ -201,7 +201,7 @@ const GAP_DD = gamma(10);
 
 /** Tier 2's inputs: [t0, σ, –, A, 1/A, gLo, gHi] (module scratch, nothing allocated per ray). */
 const RIN = new Float64Array(8);
-/** A root's result: [t, E], t NaN when it could not be bounded (tier 2b adds P̂, its bound, P̂′, its bound, for tests). */
+/** A root's result: [t, E], t NaN when it could not be bounded; tiers 2 and 2b add P̂, its bound, P̂′, its bound, for tests. */
 const RT = new Float64Array(6);
 
 /**
@@ -347,6 +347,11 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number): void
         DP_LO * (ex * Math.abs(dx) + ey * Math.abs(dy) + ez * Math.abs(dz))) +
       UNDERFLOW) *
     BOUND_UP;
+  // (P̂, P̂′ and their bounds, for tests: sphereRefineRoot.)
+  RT[2] = P;
+  RT[3] = errP;
+  RT[4] = dP;
+  RT[5] = errDP;
   // The start's side: P′ < 0 before the midpoint (the smaller root), > 0 after.
   if (!(side * dP > 4 * errDP)) return;
   const adP = Math.abs(dP);
@@ -374,6 +379,36 @@ function refine(x: Float64Array, i: number, prim: Float64Array, j: number): void
     UNDERFLOW;
   RT[0] = t + 0;
   RT[1] = E;
+}
+
+/**
+ * Tier 2 alone, for tests of its certificate: one Newton step from t0
+ * towards the root on side σ of ray x[i..] and sphere p[j..], with A (d·d as
+ * computed), 1/A and the bracket [gLo, gHi] on the gap between the roots, into
+ * out (6 numbers) as [t, E, P̂(t₀), its bound, P̂′(t₀), its bound] (t NaN when
+ * it cannot bound it; all NaN for a t0 outside the tame range).
+ */
+export function sphereRefineRoot(
+  x: Float64Array,
+  i: number,
+  p: Float64Array,
+  j: number,
+  t0: number,
+  side: 1 | -1,
+  A: number,
+  gLo: number,
+  gHi: number,
+  out: Float64Array,
+): void {
+  RIN[0] = t0;
+  RIN[1] = side;
+  RIN[3] = A;
+  RIN[4] = 1 / A;
+  RIN[5] = gLo;
+  RIN[6] = gHi;
+  RT.fill(NaN);
+  refine(x, i, p, j);
+  for (let k = 0; k < 6; k++) out[k] = RT[k];
 }
 
 /**
@@ -693,6 +728,16 @@ const FAST_FROM = 2;
  * (doubles passed as arguments would be boxed).
  */
 const PARAMS = new Float64Array(6);
+/**
+ * The last sphereRobust call's counts, for tests of its passes: [rays, pass 1's
+ * survivors (not certainly missed), hits certified by pass 2]. Written once
+ * per block of BLOCK rays, not per ray.
+ */
+const COUNTS = new Int32Array(3);
+/** [rays, pass 1's survivors, pass 2's certified hits] of the last sphereRobust call. */
+export function sphereRobustCounts(): [number, number, number] {
+  return [COUNTS[0], COUNTS[1], COUNTS[2]];
+}
 
 export function sphereRobust(
   rays: Float64Array,
@@ -720,6 +765,9 @@ export function sphereRobust(
   const all = s !== undefined ? 1 : 0;
   const fast = maxUlps >= FAST_FROM;
   let hits = 0;
+  COUNTS[0] = n;
+  COUNTS[1] = 0;
+  COUNTS[2] = 0;
   for (let base = 0; base < n; base += BLOCK) {
     const end = Math.min(n, base + BLOCK);
     let count = 0;
@@ -745,6 +793,7 @@ export function sphereRobust(
       SURVIVORS[count] = k;
       count += bit(!(Q * V_MISS_SCALE > reach * reach)) | all;
     }
+    COUNTS[1] += count;
     // A trace: sphereOne on every ray (it fills the steps). Below FAST_FROM ulps, too.
     if (all === 1 || !fast) {
       for (let c = 0; c < count; c++) hits += sphereOne(rays, spheres, out, SURVIVORS[c], s);
@@ -804,6 +853,7 @@ export function sphereRobust(
       slow += cert ^ 1;
       hits += cert;
     }
+    COUNTS[2] += count - slow;
     // Pass 3: the undecided, one by one.
     for (let c = 0; c < slow; c++) hits += sphereOne(rays, spheres, out, SLOW[c], s);
   }

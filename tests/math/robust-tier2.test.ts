@@ -1,18 +1,23 @@
 // robust sphere's tier 2 (robust.ts, refine): one Newton step in
 // double-double from tier 1's root, for the hits tier 1's bound cannot
-// certify (most of them at maxUlps 1). Its t and bound E restated from
-// robust.ts's comments, term by term (summed in the kernel's order), from
-// tier 1's start and tier 2's bracket on the gap (prepRefine), also restated:
-// every hit the trace says tier 2 decided has exactly that t and tBound, on
-// the benchmark's scene and on it scaled by 10³, 10⁶, 10⁹ and 10⁻⁹ (where
-// P̂′ is far from 1, and tier 2 decides as many hits as unscaled), and the
-// root lies within E (decided in BigInt). And the acceptance
-// factor, m·u·(1 − γ(3)).
+// certify (most of them at maxUlps 1). Its result is [t, E] with P̂(t₀),
+// P̂′(t₀) and their bounds beside (sphereRefineRoot, the tier alone):
+// - each of the six numbers restated from robust.ts's comments, term by term,
+//   and equal to the kernel's bit for bit (the restatement sums in the
+//   kernel's order), from stable's start and from poorer ones;
+// - sound: the root lies within E of t (decided in BigInt, sphereRootWithin);
+// - the kernel's own: every hit the trace says tier 2 decided has exactly the
+//   t and tBound the restatement gives from tier 1's start and tier 2's
+//   bracket on the gap (prepRefine, also restated), on the benchmark's scene
+//   and on it scaled by 10³, 10⁶, 10⁹ and 10⁻⁹ (where P̂′ is far from 1, and
+//   tier 2 decides as many hits as unscaled);
+// - the tame range of t₀ (10⁻¹⁰⁰, 10¹⁰⁰), outside which it bounds nothing;
+// - the acceptance factor, m·u·(1 − γ(3)).
 import { describe, expect, test } from 'vitest';
 import { makeScene } from '../../src/bench/scene';
 import { createSphereTrace, traceSphere } from '../../src/math';
 import { sphereRootWithin } from '../../src/math/exact';
-import { acceptFactor } from '../../src/math/robust';
+import { acceptFactor, sphereRefineRoot } from '../../src/math/robust';
 import { ray, sphere, v } from './helpers';
 
 const u = 2 ** -53;
@@ -178,7 +183,97 @@ function scaledScene(n: number, s: number) {
   return { n, rays, spheres };
 }
 
+/** The kernel's six numbers against the restatement's, bit for bit (NaN where it gives NaN). */
+function same(got: Float64Array, want: number[], msg: string) {
+  for (let k = 0; k < 6; k++)
+    if (want[k] !== want[k]) expect(got[k], `${msg} [${k}]`).toBeNaN();
+    else expect(got[k], `${msg} [${k}]`).toBe(want[k]);
+}
+
 describe("tier 2's bound, restated", () => {
+  test("the benchmark's scene, both roots, from stable's start and poorer ones: as stated, and sound", () => {
+    const sc = makeScene(2000);
+    const out = new Float64Array(6);
+    let tested = 0,
+      bounded = 0,
+      poor = 0;
+    for (let k = 0; k < sc.n; k++) {
+      const i = 6 * k;
+      const sp = sc.spheres.subarray(4 * k, 4 * k + 4);
+      const t1 = tier1(sc.sphereRays, i, sp);
+      if (!t1.decidable) continue;
+      for (const side of [-1, 1] as const) {
+        const s0 = t1.start(side);
+        // stable's start, then starts off by 2⁻³⁰ to 2⁻⁸ (relative): Newton's remainder grows, E with it;
+        // and by ±½, where |w|² and R² no longer cancel exactly (the TwoSums' errors are in play) and
+        // the step is mostly refused (P̂, P̂′ and their bounds are still formed)
+        for (const rel of [0, 2 ** -30, -(2 ** -20), 2 ** -12, -(2 ** -8), 0.5, -0.5]) {
+          const t0 = s0 * (1 + rel);
+          sphereRefineRoot(sc.sphereRays, i, sp, 0, t0, side, t1.A, t1.gLo, t1.gHi, out);
+          const want = tier2(sc.sphereRays, i, sp, t0, side, t1.A, t1.gLo, t1.gHi);
+          same(out, want, `case ${k} side ${side} start ${rel}`);
+          if (out[0] === out[0]) {
+            expect(sphereRootWithin(sc.sphereRays, i, sp, 0, side, out[0], out[1]), `case ${k} side ${side}`).toBe(
+              true,
+            );
+            bounded++;
+            if (rel !== 0) poor++;
+          }
+          tested++;
+        }
+      }
+    }
+    expect(tested).toBeGreaterThan(5000);
+    // the starts within 2⁻⁸ are bounded, nearly all; the poor ones among them too
+    expect(bounded).toBeGreaterThan((0.9 * tested * 5) / 7);
+    expect(poor).toBeGreaterThan((0.7 * tested * 4) / 7);
+  });
+
+  test('t₀ outside (10⁻¹⁰⁰, 10¹⁰⁰): nothing bounded, all six NaN; just inside: bounded', () => {
+    // a unit sphere at the origin, the ray along x from −2: roots t = 1 and 3, g = 2 exactly
+    const rays = new Float64Array([-2, 0, 0, 1, 0, 0]),
+      sp = new Float64Array([0, 0, 0, 1]);
+    const out = new Float64Array(6);
+    for (const t0 of [1e-100, -1e-100, 1e-101, 1e100, -1e100, 1e101, 0, Infinity, NaN]) {
+      sphereRefineRoot(rays, 0, sp, 0, t0, -1, 1, 2 * (1 - 1e-9), 2 * (1 + 1e-9), out);
+      for (let k = 0; k < 6; k++) expect(out[k], `t0 ${t0} [${k}]`).toBeNaN();
+    }
+    // the smallest start above 10⁻¹⁰⁰ is far from the root (x ≈ 1): the step is not certified, but P̂ is formed
+    sphereRefineRoot(rays, 0, sp, 0, 1e-100 * (1 + 2 * u), -1, 1, 2 * (1 - 1e-9), 2 * (1 + 1e-9), out);
+    expect(out[2]).toBe(3);
+    // from 1 + 2⁻³⁰, one step lands on 1 within E, E a fraction of an ulp
+    sphereRefineRoot(rays, 0, sp, 0, 1 + 2 ** -30, -1, 1, 2 * (1 - 1e-9), 2 * (1 + 1e-9), out);
+    expect(out[0]).toBe(1);
+    expect(out[1]).toBeLessThan(u);
+    expect(sphereRootWithin(rays, 0, sp, 0, -1, out[0], out[1])).toBe(true);
+  });
+  test('a sphere of radius 10⁹: P̂′ ≈ 2·10⁹ and its bound ≈ 10⁻⁶, the start on its side; one step lands on the root', () => {
+    // R = 10⁹ about the origin, e = (−2·10⁹, 0, 0), d = (1, 0, 0): roots 10⁹ and 3·10⁹, g = 2·10⁹
+    const rays = new Float64Array([-2e9, 0, 0, 1, 0, 0]),
+      sp = new Float64Array([0, 0, 0, 1e9]);
+    const out = new Float64Array(6);
+    const t0 = 1e9 * (1 + 2 ** -30);
+    sphereRefineRoot(rays, 0, sp, 0, t0, -1, 1, 2e9 * (1 - 1e-9), 2e9 * (1 + 1e-9), out);
+    same(out, tier2(rays, 0, sp, t0, -1, 1, 2e9 * (1 - 1e-9), 2e9 * (1 + 1e-9)), 'R = 1e9');
+    expect(out[4]).toBeLessThan(-1.9e9);
+    expect(out[5]).toBeGreaterThan(1e-7);
+    expect(out[0]).toBe(1e9);
+    expect(out[1]).toBeLessThan(0.5 * 2 ** -23); // under half an ulp of 10⁹ (2⁻²³)
+    expect(sphereRootWithin(rays, 0, sp, 0, -1, out[0], out[1])).toBe(true);
+  });
+  test('a start with |δ| > |t₀| (roots 0.5 and 10, t₀ = 0.1 … 0.45): the step and its rounding as stated', () => {
+    // R = 4.75 about (5.25, 0, 0), e = 0, d = (1, 0, 0); g = 9.5
+    const rays = new Float64Array([0, 0, 0, 1, 0, 0]),
+      sp = new Float64Array([5.25, 0, 0, 4.75]);
+    const out = new Float64Array(6);
+    for (const t0 of [0.1, 0.2, 0.3, 0.45]) {
+      sphereRefineRoot(rays, 0, sp, 0, t0, -1, 1, 9.5 * (1 - 1e-9), 9.5 * (1 + 1e-9), out);
+      same(out, tier2(rays, 0, sp, t0, -1, 1, 9.5 * (1 - 1e-9), 9.5 * (1 + 1e-9)), `t0 ${t0}`);
+      expect(Number.isFinite(out[0]), `t0 ${t0}`).toBe(true);
+      expect(sphereRootWithin(rays, 0, sp, 0, -1, out[0], out[1]), `t0 ${t0}`).toBe(true);
+    }
+  });
+
   test.each([
     ['as it is', 1, 400],
     ['scaled by 10³', 1e3, 400],
