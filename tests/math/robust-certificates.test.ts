@@ -420,8 +420,8 @@ describe("the kernel's clear-miss filter keeps exact's hits where the computed d
 // γ(4))(|t̂|A + M) + η)(1 + γ(17)); E = 2(|P̂| + errP)/((2(σd̂·ŵ − errDot) +
 // 2√discQ·(63/64)(1 − γ(6)))(1 − γ(4)))·(1 + γ(17)). P_EPS is (2u + 2uγ(3)(1 +
 // u))(1 + γ(4)) with f = e − c compensated (maxUlps < 16) and (4u + 2u²)(1 +
-// γ(4)) without. A dropped term or a changed count moves E by far more than
-// the 1e-12 allowed here for the order of evaluation.
+// γ(4)) without. Summed in the kernel's order, E must equal the reported
+// tBound bit for bit: a dropped term, a changed count or a changed sign fails.
 describe("tier 1's bound, restated", () => {
   const eta = 64 * 2 ** -1074;
   const up = 1 + gamma(17);
@@ -476,22 +476,25 @@ describe("tier 1's bound, restated", () => {
     const cS = 2 * u * (1 + gamma(4)) + 2 * gamma(4) * u * (1 + gamma(8)) + 2 ** -72,
       cM = 4 * gamma(4) * u * (1 + gamma(8)),
       raw = (4 * u + 2 * u * u) * (1 + gamma(4));
+    // In the kernel's order, the constants of S folded as robust.ts folds them (tier1Eps):
+    // epsS = γ(4) + δ²'s 8u²(1 + γ(8)) + (cS or raw), epsM = cM or raw.
+    const second = 8 * u * u * (1 + gamma(8));
+    const epsS = gamma(4) + second + (compensated ? cS : raw),
+      epsM = compensated ? cM : raw;
     const errP =
-      (gamma(4) * S +
-        u * rr +
-        u * Math.abs(Pm) +
-        u * Math.abs(Ph) +
-        (compensated ? cS * S + cM * (at * M) : raw * (at * M + S)) +
-        8 * u * u * (1 + gamma(8)) * (at * at * A + S) +
-        2 * eta) *
-      up;
-    // (robust.ts sums the terms in another order and folds the constants of S into one:
-    // the two agree to 1e-12, the tolerance below.)
+      (u * (rr + Math.abs(Pm) + Math.abs(Ph)) + epsS * S + epsM * (at * M) + second * (at * at * A) + 2 * eta) * up;
     const errDot = (gamma(3) * (1 + gamma(1)) * M + 2 * u * (1 + u) * (1 + gamma(4)) * (at * A + M) + eta) * up;
-    const agLo = 2 * Math.sqrt(discQ) * (1 - 1 / 64) * (1 - gamma(6));
+    const gapLo = (1 - 1 / 64) * (1 - gamma(6));
+    const agLo = 2 * Math.sqrt(discQ) * gapLo;
     return ((2 * (Math.abs(Ph) + errP)) / ((2 * (sd - errDot) + agLo) * (1 - gamma(4)))) * up;
   }
-  test.each([4, 64])('maxUlps %i: the reported tBound of every hit tier 1 decides', (m) => {
+  // (in this order: a call that does not compensate, at 64, after one that does)
+  test.each([
+    [1, 50],
+    [4, 150],
+    [16, 150],
+    [64, 150],
+  ])('maxUlps %i: the reported tBound of every hit tier 1 decides, bit for bit', (m, atLeast) => {
     const sc = makeScene(600);
     const r = createSphereTrace();
     let n = 0;
@@ -501,9 +504,9 @@ describe("tier 1's bound, restated", () => {
       traceSphere(rs, sp, { method: 'robust', maxUlps: m }, r);
       if (!r.hit || r.decidedBy !== 'double') continue;
       const E = E1(rs, sp, r.t, r.root === 0 ? -1 : 1, r.discriminant / 4, m < 16);
-      expect(Math.abs(E - r.tBound), `case ${k}`).toBeLessThanOrEqual(1e-12 * E);
+      expect(r.tBound, `case ${k}`).toBe(E);
       n++;
     }
-    expect(n).toBeGreaterThan(150);
+    expect(n).toBeGreaterThan(atLeast);
   });
 });
