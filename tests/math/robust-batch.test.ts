@@ -117,6 +117,53 @@ describe('robust sphere: the batch gives the trace’s t, bit for bit', () => {
     expect(hits).toBe(ULPS.length * 200);
   });
 
+  test('R² just above 10¹⁰⁰, the origin inside near the surface (|f|² just below, C = |f|² − R² cancels 10–50×), tMin −10³⁰⁰: as the trace says', () => {
+    // Stable's root is then some ulps off (tier 1 certifies it at 16 or 64 ulps where the inputs are
+    // tame); here exact decides, and gives another t.
+    const rnd = prng(18);
+    const n = 300,
+      R = 1.01e50;
+    const rays = new Float64Array(6 * n),
+      spheres = new Float64Array(4 * n);
+    for (let k = 0; k < n; k++) {
+      const e = unit([rnd() - 0.5, rnd() - 0.5, rnd() - 0.5]).map((x) => x * R * (0.95 + 0.04 * rnd()));
+      const d = unit([rnd() - 0.5, rnd() - 0.5, rnd() - 0.5]);
+      rays.set([...e, ...d], 6 * k);
+      spheres.set([0, 0, 0, R], 4 * k);
+      expect(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).toBeLessThan(1e100);
+    }
+    expect(R * R).toBeGreaterThan(1e100);
+    for (const m of ULPS) agree(rays, spheres, m, -1e300, Infinity, `maxUlps ${m}`);
+  });
+
+  test('near tangency (the line 1 to 64 times tier 1’s cheap ε_l inside the rim): as the trace says (exact decides them all, measured)', () => {
+    const rnd = prng(19);
+    const n = 400;
+    const rays = new Float64Array(6 * n),
+      spheres = new Float64Array(4 * n);
+    for (let k = 0; k < n; k++) {
+      const R = 0.5 + rnd(),
+        D = 3 + 3 * rnd();
+      const dir = unit([rnd() - 0.5, rnd() - 0.5, rnd() - 0.5]);
+      const c = dir.map((x) => x * D);
+      // ε_l ≈ γ(12)(|f|² + 1)/2 ≈ 7·10⁻¹⁶(D² + R² + 1): the line passes 1 to 64 ε_l inside
+      const el = 7e-16 * (D * D + R * R + 1);
+      const b = R - el * 2 ** (6 * rnd());
+      const [p, q] = [
+        unit([dir[1], -dir[0], 0]),
+        unit([dir[0] * dir[2], dir[1] * dir[2], -(dir[0] ** 2 + dir[1] ** 2)]),
+      ];
+      // origin b·w (w ⊥ dir), direction dir: the line passes b from the centre D·dir
+      const a = 2 * Math.PI * rnd();
+      const w = p.map((x, i) => Math.cos(a) * x + Math.sin(a) * q[i]);
+      rays.set([...w.map((x) => b * x), ...dir], 6 * k);
+      spheres.set([...c, R], 4 * k);
+    }
+    let hits = 0;
+    for (const m of ULPS) hits += agree(rays, spheres, m, 0, Infinity, `maxUlps ${m}`);
+    expect(hits).toBeGreaterThan(ULPS.length * n * 0.5);
+  });
+
   test.each([
     ['tMin 0: from inside, the front root is behind', 0, Infinity],
     ['tMin −10³⁰⁰: the front root counts', -1e300, Infinity],

@@ -488,16 +488,36 @@ describe("tier 1's bound, restated", () => {
     const agLo = 2 * Math.sqrt(discQ) * gapLo;
     return ((2 * (Math.abs(Ph) + errP)) / ((2 * (sd - errDot) + agLo) * (1 - gamma(4)))) * up;
   }
-  // (in this order: a call that does not compensate, at 64, after one that does)
+  // The benchmark's coordinates are fixed point (a + (b − a)·k/2³², |x| ≤ 20), so f = e − c is
+  // exact on every ray and f's rounding, half of what compensation adds back, is 0 there. Shifted
+  // by (1/3, −1/7, 1/11), origins and centres are full doubles and f rounds (on 95% of the
+  // components, measured).
+  const shifted = (sc: ReturnType<typeof makeScene>) => {
+    const rays = sc.sphereRays.slice(),
+      spheres = sc.spheres.slice();
+    const o = [1 / 3, -1 / 7, 1 / 11];
+    for (let k = 0; k < sc.n; k++)
+      for (let c = 0; c < 3; c++) {
+        rays[6 * k + c] += o[c];
+        spheres[4 * k + c] += o[c];
+      }
+    return { ...sc, sphereRays: rays, spheres };
+  };
+  // (in this order: a call that does not compensate, at 16 and 64, after one that does)
   test.each([
-    [1, 50],
-    [4, 150],
-    [16, 150],
-    [64, 150],
-  ])('maxUlps %i: the reported tBound of every hit tier 1 decides, bit for bit', (m, atLeast) => {
-    const sc = makeScene(600);
+    [1, 50, false],
+    [4, 150, false],
+    [16, 150, false],
+    [64, 150, false],
+    [1, 50, true],
+    [4, 150, true],
+    [16, 150, true],
+    [64, 150, true],
+  ])('maxUlps %i: the reported tBound of every hit tier 1 decides, bit for bit (shifted: %s)', (m, atLeast, shift) => {
+    const sc = shift ? shifted(makeScene(600)) : makeScene(600);
     const r = createSphereTrace();
-    let n = 0;
+    let n = 0,
+      rounds = 0;
     for (let k = 0; k < sc.n; k++) {
       const rs = ray(P(sc.sphereRays, 6 * k), P(sc.sphereRays, 6 * k + 3));
       const sp = sphere(P(sc.spheres, 4 * k), sc.spheres[4 * k + 3]);
@@ -506,7 +526,38 @@ describe("tier 1's bound, restated", () => {
       const E = E1(rs, sp, r.t, r.root === 0 ? -1 : 1, r.discriminant / 4, m < 16);
       expect(r.tBound, `case ${k}`).toBe(E);
       n++;
+      const fx = rs.origin.x - sp.center.x;
+      if (fx + sp.center.x !== rs.origin.x || rs.origin.x - fx !== sp.center.x) rounds++;
     }
     expect(n).toBeGreaterThan(atLeast);
+    if (shift) expect(rounds).toBeGreaterThan(0.5 * n);
+    else expect(rounds).toBe(0);
+  });
+  test("a non-compensating call (maxUlps 64) after a compensating hit (4) reads none of the compensation's low parts", () => {
+    // Tier 1 compensates below 16 ulps (f's and t·d's roundings, in module scratch); at 64 it must
+    // take them as 0, whatever the call before left there. The shifted scene, so that f rounds.
+    const sc = shifted(makeScene(200));
+    const r = createSphereTrace();
+    const at = (k: number) =>
+      [
+        ray(P(sc.sphereRays, 6 * k), P(sc.sphereRays, 6 * k + 3)),
+        sphere(P(sc.spheres, 4 * k), sc.spheres[4 * k + 3]),
+      ] as const;
+    let n = 0;
+    for (let k = 0; k + 1 < sc.n; k++) {
+      const [rs, sp] = at(k);
+      traceSphere(rs, sp, { method: 'robust', maxUlps: 64 }, r);
+      if (!r.hit || r.decidedBy !== 'double') continue;
+      const E = E1(rs, sp, r.t, r.root === 0 ? -1 : 1, r.discriminant / 4, false);
+      expect(r.tBound, `case ${k}`).toBe(E);
+      // the next ray, compensated (a hit leaves its low parts behind), then this one again at 64
+      const [rs2, sp2] = at(k + 1);
+      traceSphere(rs2, sp2, { method: 'robust', maxUlps: 4 }, r);
+      if (!r.hit) continue;
+      traceSphere(rs, sp, { method: 'robust', maxUlps: 64 }, r);
+      expect(r.tBound, `case ${k} after ${k + 1}`).toBe(E);
+      n++;
+    }
+    expect(n).toBeGreaterThan(30);
   });
 });

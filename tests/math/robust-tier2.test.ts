@@ -174,12 +174,22 @@ function tier1(x: Float64Array, i: number, p: Float64Array) {
 
 const at = (a: Float64Array, j: number) => v(a[j], a[j + 1], a[j + 2]);
 
-/** The benchmark's scene with every position and radius scaled by s (directions kept). */
-function scaledScene(n: number, s: number) {
+/**
+ * The benchmark's scene with every position and radius scaled by s (directions
+ * kept), and with `shift` origins and centres moved by (1/3, −1/7, 1/11). The
+ * scene's coordinates are fixed point, so f = e − c is exact on every ray;
+ * shifted, they are full doubles and f rounds (f's TwoSum error in play).
+ */
+function scaledScene(n: number, s: number, shift = false) {
   const sc = makeScene(n);
   const rays = sc.sphereRays.slice(),
     spheres = sc.spheres.map((x) => x * s);
-  for (let k = 0; k < n; k++) for (let c = 0; c < 3; c++) rays[6 * k + c] *= s;
+  const o = shift ? [1 / 3, -1 / 7, 1 / 11] : [0, 0, 0];
+  for (let k = 0; k < n; k++)
+    for (let c = 0; c < 3; c++) {
+      rays[6 * k + c] = rays[6 * k + c] * s + o[c];
+      spheres[4 * k + c] += o[c];
+    }
   return { n, rays, spheres };
 }
 
@@ -191,43 +201,44 @@ function same(got: Float64Array, want: number[], msg: string) {
 }
 
 describe("tier 2's bound, restated", () => {
-  test("the benchmark's scene, both roots, from stable's start and poorer ones: as stated, and sound", () => {
-    const sc = makeScene(2000);
-    const out = new Float64Array(6);
-    let tested = 0,
-      bounded = 0,
-      poor = 0;
-    for (let k = 0; k < sc.n; k++) {
-      const i = 6 * k;
-      const sp = sc.spheres.subarray(4 * k, 4 * k + 4);
-      const t1 = tier1(sc.sphereRays, i, sp);
-      if (!t1.decidable) continue;
-      for (const side of [-1, 1] as const) {
-        const s0 = t1.start(side);
-        // stable's start, then starts off by 2⁻³⁰ to 2⁻⁸ (relative): Newton's remainder grows, E with it;
-        // and by ±½, where |w|² and R² no longer cancel exactly (the TwoSums' errors are in play) and
-        // the step is mostly refused (P̂, P̂′ and their bounds are still formed)
-        for (const rel of [0, 2 ** -30, -(2 ** -20), 2 ** -12, -(2 ** -8), 0.5, -0.5]) {
-          const t0 = s0 * (1 + rel);
-          sphereRefineRoot(sc.sphereRays, i, sp, 0, t0, side, t1.A, t1.gLo, t1.gHi, out);
-          const want = tier2(sc.sphereRays, i, sp, t0, side, t1.A, t1.gLo, t1.gHi);
-          same(out, want, `case ${k} side ${side} start ${rel}`);
-          if (out[0] === out[0]) {
-            expect(sphereRootWithin(sc.sphereRays, i, sp, 0, side, out[0], out[1]), `case ${k} side ${side}`).toBe(
-              true,
-            );
-            bounded++;
-            if (rel !== 0) poor++;
+  test.each([false, true])(
+    "the benchmark's scene (shifted: %s), both roots, from stable's start and poorer ones: as stated, and sound",
+    (shift) => {
+      const sc = scaledScene(2000, 1, shift);
+      const out = new Float64Array(6);
+      let tested = 0,
+        bounded = 0,
+        poor = 0;
+      for (let k = 0; k < sc.n; k++) {
+        const i = 6 * k;
+        const sp = sc.spheres.subarray(4 * k, 4 * k + 4);
+        const t1 = tier1(sc.rays, i, sp);
+        if (!t1.decidable) continue;
+        for (const side of [-1, 1] as const) {
+          const s0 = t1.start(side);
+          // stable's start, then starts off by 2⁻³⁰ to 2⁻⁸ (relative): Newton's remainder grows, E with it;
+          // and by ±½, where |w|² and R² no longer cancel exactly (the TwoSums' errors are in play) and
+          // the step is mostly refused (P̂, P̂′ and their bounds are still formed)
+          for (const rel of [0, 2 ** -30, -(2 ** -20), 2 ** -12, -(2 ** -8), 0.5, -0.5]) {
+            const t0 = s0 * (1 + rel);
+            sphereRefineRoot(sc.rays, i, sp, 0, t0, side, t1.A, t1.gLo, t1.gHi, out);
+            const want = tier2(sc.rays, i, sp, t0, side, t1.A, t1.gLo, t1.gHi);
+            same(out, want, `case ${k} side ${side} start ${rel}`);
+            if (out[0] === out[0]) {
+              expect(sphereRootWithin(sc.rays, i, sp, 0, side, out[0], out[1]), `case ${k} side ${side}`).toBe(true);
+              bounded++;
+              if (rel !== 0) poor++;
+            }
+            tested++;
           }
-          tested++;
         }
       }
-    }
-    expect(tested).toBeGreaterThan(5000);
-    // the starts within 2⁻⁸ are bounded, nearly all; the poor ones among them too
-    expect(bounded).toBeGreaterThan((0.9 * tested * 5) / 7);
-    expect(poor).toBeGreaterThan((0.7 * tested * 4) / 7);
-  });
+      expect(tested).toBeGreaterThan(5000);
+      // the starts within 2⁻⁸ are bounded, nearly all; the poor ones among them too
+      expect(bounded).toBeGreaterThan((0.9 * tested * 5) / 7);
+      expect(poor).toBeGreaterThan((0.7 * tested * 4) / 7);
+    },
+  );
 
   test('t₀ outside (10⁻¹⁰⁰, 10¹⁰⁰): nothing bounded, all six NaN; just inside: bounded', () => {
     // a unit sphere at the origin, the ray along x from −2: roots t = 1 and 3, g = 2 exactly
@@ -275,17 +286,18 @@ describe("tier 2's bound, restated", () => {
   });
 
   test.each([
-    ['as it is', 1, 400],
-    ['scaled by 10³', 1e3, 400],
+    ['as it is', 1, 400, false],
+    ['scaled by 10³', 1e3, 400, false],
     // (P̂′ ≈ 2·10⁹; before tier 2 took the tighter ε_l, it decided only some 20 of the 800 hits
     // here and 5 at 10⁶, exact the rest)
-    ['scaled by 10⁶', 1e6, 400],
-    ['scaled by 10⁹', 1e9, 400],
-    ['scaled by 10⁻⁹', 1e-9, 400],
+    ['scaled by 10⁶', 1e6, 400, false],
+    ['scaled by 10⁹', 1e9, 400, false],
+    ['scaled by 10⁻⁹', 1e-9, 400, false],
+    ['shifted by (1/3, −1/7, 1/11), so that f = e − c rounds', 1, 400, true],
   ] as const)(
     "the benchmark's scene %s: every hit the trace says tier 2 decided (maxUlps 1) has the tier's t and E, and the root within E",
-    (_, scale, atLeast) => {
-      const sc = scaledScene(2000, scale);
+    (_, scale, atLeast, shift) => {
+      const sc = scaledScene(2000, scale, shift);
       const tr = createSphereTrace();
       const accept = acceptFactor(1);
       let byTier2 = 0,
