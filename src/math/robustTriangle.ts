@@ -336,6 +336,20 @@ function planeT(x: Float64Array, i: number, prim: Float64Array, j: number): void
 }
 
 /**
+ * Tier 2 alone, for tests of its certificate: [t, E] for ray x[i..] and
+ * triangle p[j..] into out (t and E NaN when it cannot bound t: n·d's sign
+ * not certain, |n·d| ≤ 10⁻¹⁰⁰ or |t₀| ≥ 10¹⁰⁰). Through the kernel tier 2 runs
+ * only where tier 1's bound is too wide, and there E is made of the step's
+ * rounding |tErr|; alone it runs on any input.
+ */
+export function trianglePlaneT(x: Float64Array, i: number, p: Float64Array, j: number, out: Float64Array): void {
+  planeT(x, i, p, j);
+  out[0] = T2[0];
+  // (planeT leaves E as it was when it bounds nothing)
+  out[1] = T2[0] === T2[0] ? T2[1] : NaN;
+}
+
+/**
  * The normal n̂ = fl(ê1 × ê2) in tier 1 is within NORMAL_1·(|p| + |q|) per
  * component of the exact (b − a) × (c − a) (p, q the computed products):
  * γ(2) for the two products and the difference, γ(2) for ê1, ê2 against the
