@@ -110,6 +110,28 @@ describe('robust sphere: the batch gives the trace’s t, bit for bit', () => {
     expect(hits).toBe(ULPS.length * 300);
   });
 
+  test.each([
+    ['A below 10⁻¹⁰⁰', () => aimed(100, 21, 1e-51, 1, 1), 0],
+    ['A above 10¹⁰⁰', () => aimed(100, 22, 1e51, 1, 1), 0],
+    ['|f|² above 10¹⁰⁰', () => aimed(100, 23, 1, 1e50, 1e50), 0],
+    ['R² below 10⁻¹⁰⁰', () => aimed(100, 24, 1, 1e-50, 1e-50), 0],
+    ['R² above 10¹⁰⁰ (origin inside)', () => inside(100, 25, 1e51), -1e300],
+  ] as const)('%s: outside the tame range exact decides every hit (the rule in robust.ts)', (_, make, tMin) => {
+    const { rays, spheres } = make();
+    const tr = createSphereTrace();
+    for (const m of ULPS)
+      for (let k = 0; k < 100; k++) {
+        traceSphere(
+          ray(P(rays, 6 * k), P(rays, 6 * k + 3)),
+          sphere(P(spheres, 4 * k), spheres[4 * k + 3]),
+          { method: 'robust', maxUlps: m, tMin },
+          tr,
+        );
+        expect(tr.hit, `maxUlps ${m}, ray ${k}`).toBe(true);
+        expect(tr.decidedBy, `maxUlps ${m}, ray ${k}`).toBe('exact');
+      }
+  });
+
   test('R² above 10¹⁰⁰ with the origin inside (|f|² tame) and tMin = −10³⁰⁰: the back root is the hit, as the trace says', () => {
     const { rays, spheres } = inside(200, 15, 1e51);
     let hits = 0;
