@@ -25,3 +25,31 @@ export function ulps(a: number, b: number): number {
 
 /** Inputs as a string for failure messages. */
 export const show = (x: unknown): string => JSON.stringify(x);
+
+// Error-free transformations for the tests that restate robust's bounds
+// (written as the kernels' comments state them: Knuth's TwoSum, Veltkamp's
+// split, Dekker's TwoProduct).
+/** a + b = s + e exactly (TwoSum). */
+export const twoSum = (a: number, b: number): [number, number] => {
+  const s = a + b,
+    w = s - a;
+  return [s, a - (s - w) + (b - w)];
+};
+/** a = hi + lo with 26-bit halves (Veltkamp's split, 2²⁷ + 1). */
+export const split = (a: number): [number, number] => {
+  const z = 134217729 * a,
+    h = z - (z - a);
+  return [h, a - h];
+};
+/** a·b = p + e exactly (Dekker's TwoProduct). */
+export const twoProd = (a: number, b: number): [number, number] => {
+  const p = a * b;
+  const [ah, al] = split(a),
+    [bh, bl] = split(b);
+  return [p, al * bl - (p - ah * bh - al * bh - ah * bl)];
+};
+/**
+ * The shift that makes the benchmark scene's fixed-point coordinates full
+ * doubles: added to origins and vertices, differences such as e − c round.
+ */
+export const SHIFT = [1 / 3, -1 / 7, 1 / 11];

@@ -26,7 +26,7 @@ import {
   type TriangleTrace,
 } from '../../src/math';
 import { sphereRootWithin, triangleTWithin } from '../../src/math/exact';
-import { ray, sphere, tri, v } from './helpers';
+import { ray, SHIFT, sphere, tri, v } from './helpers';
 
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u);
@@ -490,12 +490,12 @@ describe("tier 1's bound, restated", () => {
   }
   // The benchmark's coordinates are fixed point (a + (b − a)·k/2³², |x| ≤ 20), so f = e − c is
   // exact on every ray and f's rounding, half of what compensation adds back, is 0 there. Shifted
-  // by (1/3, −1/7, 1/11), origins and centres are full doubles and f rounds (on 95% of the
-  // components, measured).
+  // by (1/3, −1/7, 1/11), origins and centres are full doubles and f rounds (on 1,131 of the
+  // 1,800 components of the 600 rays, measured).
   const shifted = (sc: ReturnType<typeof makeScene>) => {
     const rays = sc.sphereRays.slice(),
       spheres = sc.spheres.slice();
-    const o = [1 / 3, -1 / 7, 1 / 11];
+    const o = SHIFT;
     for (let k = 0; k < sc.n; k++)
       for (let c = 0; c < 3; c++) {
         rays[6 * k + c] += o[c];

@@ -18,31 +18,13 @@ import { makeScene } from '../../src/bench/scene';
 import { createSphereTrace, traceSphere } from '../../src/math';
 import { sphereRootWithin } from '../../src/math/exact';
 import { acceptFactor, sphereRefineRoot } from '../../src/math/robust';
-import { ray, sphere, v } from './helpers';
+import { ray, sphere, SHIFT, split, twoProd, twoSum, v } from './helpers';
 
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u);
-const SPLIT = 2 ** 27 + 1;
 const UP = 1 + gamma(17);
 const UNDER = 64 * 2 ** -1074;
 
-const twoSum = (a: number, b: number): [number, number] => {
-  const s = a + b,
-    w = s - a;
-  return [s, a - (s - w) + (b - w)];
-};
-const split = (a: number): [number, number] => {
-  const z = SPLIT * a,
-    h = z - (z - a);
-  return [h, a - h];
-};
-/** Dekker's TwoProduct: a·b = p + e exactly. */
-const twoProd = (a: number, b: number): [number, number] => {
-  const p = a * b;
-  const [ah, al] = split(a),
-    [bh, bl] = split(b);
-  return [p, al * bl - (p - ah * bh - al * bh - ah * bl)];
-};
 /** a² = p + e exactly, the cross terms as one 2·ah·al. */
 const twoSquare = (a: number): [number, number] => {
   const p = a * a;
@@ -184,7 +166,7 @@ function scaledScene(n: number, s: number, shift = false) {
   const sc = makeScene(n);
   const rays = sc.sphereRays.slice(),
     spheres = sc.spheres.map((x) => x * s);
-  const o = shift ? [1 / 3, -1 / 7, 1 / 11] : [0, 0, 0];
+  const o = shift ? SHIFT : [0, 0, 0];
   for (let k = 0; k < n; k++)
     for (let c = 0; c < 3; c++) {
       rays[6 * k + c] = rays[6 * k + c] * s + o[c];

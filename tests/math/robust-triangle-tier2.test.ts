@@ -13,32 +13,13 @@ import { makeScene, prng } from '../../src/bench/scene';
 import { createTriangleTrace, traceTriangle } from '../../src/math';
 import { triangleTWithin } from '../../src/math/exact';
 import { trianglePlaneT } from '../../src/math/robustTriangle';
-import { ray, tri, v } from './helpers';
+import { ray, SHIFT, tri, twoProd, twoSum, v } from './helpers';
 
 const u = 2 ** -53;
 const gamma = (n: number) => (n * u) / (1 - n * u);
-const SPLIT = 2 ** 27 + 1;
 const UP = 1 + gamma(17);
 const UNDER = 64 * 2 ** -1074;
 const abs = Math.abs;
-
-const twoSum = (a: number, b: number): [number, number] => {
-  const s = a + b,
-    w = s - a;
-  return [s, a - (s - w) + (b - w)];
-};
-const split = (a: number): [number, number] => {
-  const z = SPLIT * a,
-    h = z - (z - a);
-  return [h, a - h];
-};
-/** Dekker's TwoProduct: a·b = p + e exactly. */
-const twoProd = (a: number, b: number): [number, number] => {
-  const p = a * b;
-  const [ah, al] = split(a),
-    [bh, bl] = split(b);
-  return [p, al * bl - (p - ah * bh - al * bh - ah * bl)];
-};
 
 // The bounds' constants as robustTriangle.ts states them.
 /** n̂ + n_l against the exact normal, per component: 4u·γ(7) + 6u² of |p| + |q|. */
@@ -141,7 +122,6 @@ function scene(n: number, s: number, shift: number[]) {
 }
 
 const at = (a: Float64Array, j: number) => v(a[j], a[j + 1], a[j + 2]);
-const SHIFT = [1 / 3, -1 / 7, 1 / 11];
 
 describe("robust triangle's tier 2, restated", () => {
   test.each([
