@@ -13,7 +13,7 @@
 // - t1 when the smaller root decided is stable's larger root, (C/q or q/A),
 //   hand-worked; when the larger root decided, it is that root's t.
 // - ulpOf against the spacing of the doubles read from their bits.
-import { describe, expect, test } from 'vitest';
+import { describe, expect, test, vi } from 'vitest';
 import { makeScene, prng } from '../../src/bench/scene';
 import {
   createSphereTrace,
@@ -63,6 +63,24 @@ describe('ulpOf: the spacing of the doubles just above |t|, from their bits', ()
       expect(roundedBound(x), `roundedBound(${x})`).toBe(Math.max(ref(x) / 2, 2 ** -1074));
     }
   });
+  test.each([
+    ['below', -1e-9],
+    ['above', 1e-9],
+  ])('with a Math.log2 that errs %s the true value by 10⁻⁹ (an engine other than V8), the same spacing', (_, err) => {
+    // V8's log2 is exact at the powers of two and never crosses one, so ulpOf's corrections for
+    // a log2 that rounds across a binade's end run only here.
+    const log2 = Math.log2;
+    const spy = vi.spyOn(Math, 'log2').mockImplementation((x: number) => log2(x) + err);
+    try {
+      for (let k = -1021; k <= 1023; k += 1) {
+        const p = 2 ** k;
+        for (const x of [p, step(p, 1), step(p, -1), 1.5 * p]) expect(ulpOf(x), `ulpOf(${x})`).toBe(ref(x));
+      }
+      expect(ulpOf(Number.MAX_VALUE)).toBe(2 ** 971);
+    } finally {
+      spy.mockRestore();
+    }
+  });
   test('infinite or NaN: NaN (no ulp), and roundedBound NaN with it', () => {
     for (const x of [Infinity, -Infinity, NaN]) {
       expect(ulpOf(x)).toBeNaN();
@@ -83,10 +101,14 @@ describe("the trace's larger root t1", () => {
     ['h < 0', v(0, 0, -5), v(0, 0, 1), 1, 4, 6],
     // |d| = 2: A = 4, h = −10, q = √(100 − 96) + 10 = 12, t0 = C/q = 2, t1 = q/A = 3.
     ['h < 0, |d| = 2', v(0, 0, -5), v(0, 0, 2), 1, 2, 3],
+    // origin on the sphere moving out: h = 1, C = 0, q = −2, t0 = q/A = −2, and t1 = C/q = 0/−2 = −0,
+    // shown as +0 (the kernel adds +0).
+    ['origin on the sphere', v(0, 0, 1), v(0, 0, 1), 1, -2, 0],
   ] as const)('%s: the smaller root decides, t1 is stable’s larger root (hand-worked)', (_, e, d, R, t0, t1) => {
     for (const maxUlps of [1, 4, 64]) {
       traceSphere(ray(e, d), sphere(v(0, 0, 0), R), { method: 'robust', maxUlps, tMin: -100 }, tr);
       expect([tr.hit, tr.root, tr.t, tr.t0, tr.t1]).toEqual([true, 0, t0, t0, t1]);
+      expect(Object.is(tr.t1, t1), `t1 ${tr.t1}`).toBe(true);
       expect(tr.decidedBy).not.toBe('exact');
     }
   });
