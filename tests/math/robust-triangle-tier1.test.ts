@@ -122,3 +122,46 @@ describe("robust triangle's tier 1, restated", () => {
     },
   );
 });
+
+describe("robust triangle's tier 1 outside its limits: it does not decide", () => {
+  // Tier 1 needs |n̂·d| > 10⁻¹⁰⁰ and |t₀| < 10¹⁰⁰ (and n̂·d's sign certain, |n̂·d| > 4·errDen):
+  // outside, its t is NaN and tier 2 or exact decides. Its relative bound would still hold on
+  // these scaled scenes, so only the limits keep it out. Each scene beside a twin inside the
+  // limits that tier 1 decides.
+  const scaled = (sp: number, sd: number) => {
+    const sc = makeScene(200);
+    const rays = sc.triangleRays.slice(),
+      tris = sc.triangles.slice();
+    for (let k = 0; k < rays.length; k++) rays[k] *= k % 6 < 3 ? sp : sd;
+    for (let k = 0; k < tris.length; k++) tris[k] *= sp;
+    return { n: sc.n, rays, tris };
+  };
+  test.each([
+    // |n̂·d| ~ |e1||e2||d| ~ 10⁻¹²⁰: below 10⁻¹⁰⁰
+    ['the scene scaled by 10⁻⁴⁰ (|n̂·d| under 10⁻¹⁰⁰)', scaled(1e-40, 1e-40), scaled(1e-30, 1e-30)],
+    // |n̂| ~ 10⁶⁰, |d| ~ 10⁻⁸⁰: |n̂·d| ~ 10⁻²⁰, t ~ 10³⁰/10⁻⁸⁰ = 10¹¹⁰
+    ['positions × 10³⁰, directions × 10⁻⁸⁰ (|t₀| over 10¹⁰⁰)', scaled(1e30, 1e-80), scaled(1e30, 1e-60)],
+  ])('%s', (_, out, twin) => {
+    const r = createTriangleTrace();
+    const count = (s: typeof out) => {
+      const by: Record<string, number> = {};
+      for (let k = 0; k < s.n; k++) {
+        const rays = s.rays.subarray(6 * k, 6 * k + 6),
+          p = s.tris.subarray(9 * k, 9 * k + 9);
+        traceTriangle(
+          ray(P(rays, 0), P(rays, 3)),
+          tri(P(p, 0), P(p, 3), P(p, 6)),
+          { method: 'robust', maxUlps: 64 },
+          r,
+        );
+        if (r.hit) by[r.decidedBy ?? 'none'] = (by[r.decidedBy ?? 'none'] ?? 0) + 1;
+      }
+      return by;
+    };
+    const o = count(out),
+      t = count(twin);
+    expect(o.double ?? 0).toBe(0);
+    expect((o['double-double'] ?? 0) + (o.exact ?? 0)).toBeGreaterThan(40);
+    expect(t.double ?? 0).toBeGreaterThan(40);
+  });
+});
